@@ -26,3 +26,8 @@ foreach(src ${tumble_test_sources})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 endforeach()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+
+# The plotting tools' self-test (tools/test_plot_tools.py: synthetic runs with known answers).
+# Debian's python3 has matplotlib and numpy (scripts/install-deps.sh); another python3 first
+# on PATH may not.
+add_test(NAME tools_plot_tools COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/test_plot_tools.py)

@@ -4,13 +4,13 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <optional>
 #include <utility>
 
 #include "config/case_schema.hpp"
 #include "config/enum_names.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
-#include "io/fluid_fields.hpp"
 #include "io/output_files.hpp"
 
 namespace tumble::app {
@@ -84,125 +84,6 @@ io::FluidRunCheckpoint restore_fluid_run(fluid::NavierStokes& ns, const std::str
   return c;
 }
 
-/// fluid.csv: header, then one row per call, flushed (io::CsvFile), 17 significant digits.
-class FluidRunOutput::Series {
- public:
-  Series(const fs::path& path, const FluidCase& c, const io::ResumeAt* at) : case_(c) {
-    const std::string head = header();
-    const long kept = at ? io::resume_csv(path, head, *at) : -1;
-    if (kept >= 0) {
-      rows_ = static_cast<std::size_t>(kept);
-      file_ = std::make_unique<io::CsvFile>(path, io::CsvFile::Mode::append);
-    } else {
-      file_ = std::make_unique<io::CsvFile>(path);
-      file_->write_line(head);
-    }
-  }
-
-  void write(const fluid::NavierStokes& ns, const fluid::PressureProbes* probes,
-             const StepFigures& s) {
-    std::vector<double> v{ns.time(), s.dt, ns.kinetic_energy()};
-    for (const FluidForceOutput& f : case_.forces) {
-      const fluid::WallForce w = fluid::wall_force(ns, f.part);
-      for (const core::Vec3* x : {&w.volume, &w.surface}) v.insert(v.end(), {x->x, x->y, x->z});
-      if (f.coefficient_scale) {
-        const double k = *f.coefficient_scale;
-        for (const core::Vec3* x : {&w.volume, &w.surface})
-          v.insert(v.end(), {k * x->x, k * x->y, k * x->z});
-      }
-    }
-    if (probes)
-      for (const double p : probes->values(ns)) v.push_back(p);
-    v.insert(v.end(), {static_cast<double>(s.nonlinear), static_cast<double>(s.momentum),
-                       static_cast<double>(s.pressure), s.pressure_residual, s.divergence,
-                       s.velocity_change, s.ok ? 1.0 : 0.0});
-    std::string line;
-    for (const double x : v) {
-      if (!line.empty()) line += ',';  // appended piecewise (GCC 12 -Wrestrict false positive)
-      line += io::format_exact(x);
-    }
-    file_->write_line(line);
-    ++rows_;
-  }
-  std::size_t rows() const { return rows_; }
-
- private:
-  std::string header() const {
-    std::vector<std::string> cols{"time", "dt", "kinetic_energy"};
-    for (const FluidForceOutput& f : case_.forces) {
-      for (const char* method : {"volume", "surface"})
-        for (const char* comp : {"x", "y", "z"})
-          cols.push_back(fmt::format("{}_f{}_{}", f.name, comp, method));
-      if (f.coefficient_scale)
-        for (const char* method : {"volume", "surface"})
-          for (const char* comp : {"x", "y", "z"})
-            cols.push_back(fmt::format("{}_c{}_{}", f.name, comp, method));
-    }
-    for (const std::string& p : case_.probe_names) cols.push_back("p_" + p);
-    for (const char* s : {"nonlinear_iterations", "momentum_iterations", "pressure_iterations",
-                          "pressure_residual", "max_divergence", "velocity_change", "converged"})
-      cols.emplace_back(s);
-    std::string out;
-    for (const std::string& col : cols) {
-      if (!out.empty()) out += ',';
-      out += col;
-    }
-    return out;
-  }
-
-  const FluidCase& case_;
-  std::unique_ptr<io::CsvFile> file_;
-  std::size_t rows_ = 0;
-};
-
-/// Frames: cell velocity, pressure, divergence, vorticity; vertex velocity (io/fluid_fields.hpp,
-/// vertices on Dirichlet parts take the boundary values).
-class FluidRunOutput::Frames {
- public:
-  Frames(const fs::path& dir, const mesh::MeshLevel& m, const fluid::FluidSetup& setup,
-         const io::FluidRunCheckpoint* resume)
-      : mesh_(m),
-        writer_(resume ? io::FluidFrameWriter(dir, m, "fluid", io::ResumeAt{resume->fluid.time},
-                                              static_cast<std::size_t>(resume->output.frame_count))
-                       : io::FluidFrameWriter(dir, m, "fluid")) {
-    std::vector<mesh::Index> parts;
-    for (mesh::Index id = 0; id < static_cast<mesh::Index>(m.boundary_parts.size()); ++id) {
-      bool out = false;
-      for (const fluid::VelocityBoundary& b : setup.boundaries)
-        out = out || (b.part == id && b.kind == fluid::VelocityBoundary::Kind::outflow);
-      if (!out) parts.push_back(id);
-    }
-    dirichlet_ = io::dirichlet_face_flags(m, parts);
-  }
-
-  void write(const fluid::NavierStokes& ns) {
-    const std::array<fluid::Vector, 3>& u = ns.velocity();
-    io::FluidFieldOptions opt;
-    opt.dirichlet_face = dirichlet_;
-    const io::FluidFields f = io::derive_fluid_fields(mesh_, {u[0], u[1], u[2]}, opt);
-    const fluid::Vector p = ns.pressure();
-    writer_.write(ns.time(),
-                  {io::vector_field("velocity", f.cell_velocity), io::scalar_field("pressure", p),
-                   io::scalar_field("divergence", f.cell_divergence),
-                   io::vector_field("vorticity", f.cell_vorticity)},
-                  {io::vector_field("velocity", f.vertex_velocity)});
-  }
-  std::size_t frames() const { return writer_.frame_count(); }
-  std::size_t next_frame() const { return writer_.next_frame(); }
-
- private:
-  const mesh::MeshLevel& mesh_;
-  io::FluidFrameWriter writer_;
-  std::vector<std::uint8_t> dirichlet_;
-};
-
-bool FluidRunOutput::Schedule::due(double t, double dt) {
-  if (interval <= 0) return every_step_if_zero;
-  if (t + 0.5 * dt < static_cast<double>(next) * interval) return false;
-  while (t + 0.5 * dt >= static_cast<double>(next) * interval) ++next;
-  return true;
-}
-
 FluidRunOutput::FluidRunOutput(const config::CaseParams& params, const fs::path& directory,
                                const FluidCase& fc, const fluid::NavierStokes& ns,
                                const fluid::PressureProbes* probes,
@@ -219,10 +100,12 @@ FluidRunOutput::FluidRunOutput(const config::CaseParams& params, const fs::path&
   io::write_text_file_atomic(directory_ / "case.effective.toml",
                              config::effective_config_toml(params));
   io::write_text_file_atomic(directory_ / "solvers.txt", ns.describe());
-  const io::ResumeAt at{resume ? resume->fluid.time : 0.0};
-  series_ = std::make_unique<Series>(directory_ / "fluid.csv", fc, resume ? &at : nullptr);
+  std::optional<io::ResumeAt> at;
+  if (resume) at = io::ResumeAt{resume->fluid.time};
+  series_ = std::make_unique<FluidSeries>(directory_ / "fluid.csv", fc, at);
   if (params.output.frame_interval > 0)
-    frames_ = std::make_unique<Frames>(directory_, ns.mesh().finest(), fc.setup, resume);
+    frames_ = std::make_unique<FluidFrames>(directory_, ns.mesh().finest(), fc.setup, at,
+                                            resume ? resume->output.frame_count : 0);
   if (resume) {
     series_schedule_.next = resume->output.next_series;
     frame_schedule_.next = resume->output.next_frame;

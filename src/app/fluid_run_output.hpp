@@ -1,6 +1,7 @@
 /// FluidRunOutput: what a fluid-only run (fluid_run.hpp) writes into its output folder as it
 /// goes, and its checkpoints: case.effective.toml, solvers.txt, fluid.csv (one row per
-/// output.series_interval, flushed per row), fluid.xdmf + frames (every output.frame_interval),
+/// output.series_interval, flushed per row) and fluid.xdmf + frames (every
+/// output.frame_interval) by FluidSeries and FluidFrames (fluid_output_files.hpp),
 /// checkpoints every run.checkpoint_interval of simulated time (and whenever the run asks for
 /// one, e.g. at a signal) in the layout of io/fluid_run_checkpoint.hpp, summary.txt. It owns the
 /// output schedules (rows, frames, checkpoints at whole multiples of their intervals, counted so
@@ -17,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "app/fluid_output_files.hpp"
+#include "app/output_schedule.hpp"
 #include "app/fluid_setup.hpp"
 #include "config/case_params.hpp"
 #include "fluid/navier_stokes.hpp"
@@ -26,14 +29,6 @@
 #include "io/fluid_run_checkpoint.hpp"
 
 namespace tumble::app {
-
-/// What the CSV row and the progress line show about the last step.
-struct StepFigures {
-  double dt = 0;
-  int nonlinear = 0, momentum = 0, pressure = 0;
-  double pressure_residual = 0, divergence = 0, velocity_change = 0;
-  bool ok = true;
-};
 
 /// The solver's state (NavierStokes::save_state()) with the signature of its mesh, as a
 /// checkpoint stores it, and back (for NavierStokes::restore_state()).
@@ -86,26 +81,15 @@ class FluidRunOutput {
   std::filesystem::path latest_checkpoint() const { return checkpoints_.latest_path(); }
 
  private:
-  /// Times at whole multiples of an interval (counted, so they do not drift); interval <= 0:
-  /// due every step when `every_step_if_zero`, otherwise never. next = 1: t = 0 is written
-  /// separately.
-  struct Schedule {
-    double interval = 0;
-    bool every_step_if_zero = false;
-    std::int64_t next = 1;
-    bool due(double t, double dt);
-  };
-  class Series;
-  class Frames;
 
   const fluid::NavierStokes& ns_;
   const fluid::PressureProbes* probes_;
   std::string case_name_;
   io::FluidTimeStepping stepping_;
   std::filesystem::path directory_;
-  Schedule series_schedule_, frame_schedule_, checkpoint_schedule_;
-  std::unique_ptr<Series> series_;
-  std::unique_ptr<Frames> frames_;
+  OutputSchedule series_schedule_, frame_schedule_, checkpoint_schedule_;
+  std::unique_ptr<FluidSeries> series_;
+  std::unique_ptr<FluidFrames> frames_;
   io::FluidRunCheckpointWriter checkpoints_;
   std::int64_t next_checkpoint_index_ = 0;
   long last_checkpoint_step_ = -1;

@@ -12,7 +12,7 @@
 /// message on stderr names file, line and key; nothing is written; also a restart checkpoint
 /// that is missing, invalid or does not fit the case), 1 any other failure,
 /// and run_case's own status for a run (130 when interrupted, 3 when the fluid solver
-/// diverged).
+/// diverged). A case with [dem], [mesh] and [fluid] is a coupled run (app/coupled_run.hpp).
 #include <fmt/format.h>
 #include <omp.h>
 
@@ -89,6 +89,24 @@ std::string dem_summary(const config::CaseParams& p) {
   return out;
 }
 
+/// The coupling part of `tumble check`.
+std::string coupling_summary(const config::CaseParams& p) {
+  const config::CouplingParams& c = p.coupling;
+  const config::FluidParams& f = *p.fluid;
+  const bool lebedev = c.loads == config::LoadMethodChoice::lebedev;
+  std::string out = fmt::format(
+      "  coupling: loads {} ({}), blends (P27) {} (P28) {}, element bins {}\n",
+      config::to_string(c.loads),
+      lebedev ? "AP1, Lebedev 302 points on a sphere just outside the flagged elements"
+              : "AP2, staircase of element faces",
+      c.blend_inside ? "on" : "off", c.blend_outside ? "on" : "off",
+      c.bin_edge > 0 ? fmt::format("{:g} m", c.bin_edge) : std::string("automatic"));
+  out += fmt::format("  time: fluid dt = {:g} s = {} DEM steps of {:g} s; buoyancy with "
+                     "rho_f = {:g} kg/m^3\n",
+                     f.time.dt, std::lround(f.time.dt / p.dem.dt), p.dem.dt, p.dem.fluid_density);
+  return out;
+}
+
 /// Everything is validated (particles, mesh) before anything is printed: an invalid case
 /// leaves stdout empty.
 int check_case(const std::string& path) {
@@ -105,31 +123,27 @@ int check_case(const std::string& path) {
     out += app::mesh_report(*p.mesh, h);
     // The solver tables are read here too, so that a bad solver key fails the check.
     if (p.fluid) out += app::fluid_report(p, app::make_fluid_case(p, h), h);
+    if (p.coupled()) out += coupling_summary(p);
   }
   std::fputs(out.c_str(), stdout);
   return 0;
 }
 
-/// `tumble run`: a case with [mesh] and [fluid] but no [dem] is a fluid-only run (set up by
-/// run_case); a [mesh] alone has nothing to run, and [dem] with [fluid] needs the coupling;
-/// a [mesh] next to [dem] is built (so that its errors stop the run before any output) but not
-/// used by the DEM-only time loop.
+/// `tumble run`: a case with [mesh] and [fluid] but no [dem] is a fluid-only run, one with
+/// [dem], [mesh] and [fluid] a coupled run (both set up by run_case); a [mesh] alone has nothing
+/// to run; a [mesh] next to [dem] without [fluid] is built (so that its errors stop the run
+/// before any output) but not used by the DEM-only time loop.
 void prepare_run(const config::CaseParams& p) {
   if (!p.has_dem && !p.fluid)
     throw core::InputError(p.source_file, p.line_of("mesh"), "",
                            "the case has a [mesh] but neither a [dem] nor a [fluid] table: "
                            "nothing to run (add [fluid] for a fluid-only run; `tumble check` "
                            "reports the mesh)");
-  if (p.has_dem && p.fluid)
-    throw core::InputError(p.source_file, p.line_of("fluid"), "",
-                           "a case with both [dem] and [fluid] needs the fluid-particle "
-                           "coupling, which arrives with a later issue; run the fluid or the "
-                           "particles alone for now");
-  if (!p.has_dem) return;  // fluid only: run_case builds the mesh and the solver
+  if (!p.has_dem || p.coupled()) return;  // run_case builds the mesh and the solver
   if (p.mesh) {
     const mesh::MeshHierarchy h = app::build_mesh_hierarchy(p);
     core::log_warning("the [mesh] ({} levels, {} elements on the finest) is checked but not "
-                      "used: this run is DEM-only until the fluid solver exists",
+                      "used: a case without [fluid] is DEM-only",
                       h.num_levels(), h.finest().num_elements());
   }
 }

@@ -33,20 +33,13 @@ io::SeriesWriter make_series(const std::filesystem::path& path, const io::Checkp
 
 }  // namespace
 
-bool RunOutput::Schedule::due(double t, double dt) {
-  if (interval <= 0) return every_step_if_zero;
-  if (t + 0.5 * dt < static_cast<double>(next) * interval) return false;
-  while (t + 0.5 * dt >= static_cast<double>(next) * interval) ++next;
-  return true;
-}
-
 RunOutput::RunOutput(const config::CaseParams& params, const std::filesystem::path& directory,
                      const dem::DemSystem& system, const io::Checkpoint* resume)
     : system_(system),
       case_name_(params.run.name),
       directory_(created(directory)),
-      frame_schedule_{params.output.frame_interval, false},
-      series_schedule_{params.output.series_interval, true},
+      frame_schedule_{params.output.frame_interval, false, 0},  // the row and frame at t = 0
+      series_schedule_{params.output.series_interval, true, 0},
       checkpoint_schedule_{params.run.checkpoint_interval, false, 1},  // none at t = 0
       frames_(make_frames(directory_, resume)),
       series_(make_series(directory_ / "series.csv", resume)),

@@ -12,6 +12,7 @@
 #include <memory>
 #include <string>
 
+#include "app/output_schedule.hpp"
 #include "config/case_params.hpp"
 #include "dem/dem_system.hpp"
 #include "io/checkpoint_file.hpp"
@@ -40,14 +41,6 @@ class RunOutput {
   const std::filesystem::path& directory() const { return directory_; }
 
  private:
-  /// Times at whole multiples of an interval (counted, so they do not drift). interval <= 0:
-  /// due every step when `every_step_if_zero`, otherwise never.
-  struct Schedule {
-    double interval = 0;
-    bool every_step_if_zero = false;
-    long next = 0;
-    bool due(double t, double dt);
-  };
 
   void write_series_row();
   void write_frame();
@@ -55,7 +48,7 @@ class RunOutput {
   const dem::DemSystem& system_;
   std::string case_name_;
   std::filesystem::path directory_;
-  Schedule frame_schedule_, series_schedule_, checkpoint_schedule_;
+  OutputSchedule frame_schedule_, series_schedule_, checkpoint_schedule_;
   io::ParticleFrameWriter frames_;
   io::SeriesWriter series_;
   std::unique_ptr<io::TrackedParticlesWriter> tracked_;

@@ -1,5 +1,6 @@
-/// run_case: the DEM-only time loop of a case (until the fluid coupling exists); a fluid-only
-/// case (no [dem], a [fluid]) goes to run_fluid_case (fluid_run.hpp):
+/// run_case: the DEM-only time loop of a case; a fluid-only case (no [dem], a [fluid]) goes to
+/// run_fluid_case (fluid_run.hpp), a coupled case ([dem] and [fluid]) to run_coupled_case
+/// (coupled_run.hpp). The DEM loop:
 ///   set-up (or restart from a checkpoint) ->
 ///   [DEM step; CSV row and frame; checkpoint; progress] until t_end or a signal -> summary.
 /// Output is written as the run goes, so an interrupted or killed run keeps its results; a
@@ -13,6 +14,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "app/coupled_run.hpp"
 #include "app/fluid_run.hpp"
 #include "app/run_control.hpp"
 #include "app/run_output.hpp"
@@ -65,6 +67,10 @@ class Progress {
 io::Checkpoint restore(dem::DemSystem& system, const std::string& file,
                        const config::CaseParams& params) {
   io::Checkpoint c = io::read_checkpoint(file);
+  if (c.fluid)
+    throw core::InputError(file, 0, "",
+                           "this is the checkpoint of a coupled (fluid-particle) run; the case "
+                           "is a DEM-only case");
   if (const std::string why = system.check_compatible(c.dem); !why.empty())
     throw core::InputError(
         file, 0, "",
@@ -88,6 +94,7 @@ bool finished(const dem::DemSystem& system, const config::CaseParams& params) {
 
 int run_case(const config::CaseParams& params, const RunOptions& options) {
   if (!params.has_dem && params.fluid) return run_fluid_case(params, options);
+  if (params.coupled()) return run_coupled_case(params, options);
   if (options.threads > 0) omp_set_num_threads(options.threads);
   const std::string out_dir =
       options.output_dir.empty() ? params.output.directory : options.output_dir;

@@ -1,11 +1,11 @@
-/// CaseParams: the whole validated case file (run control, output, DEM, mesh, fluid).
-/// Later parts (coupling) add their own *Params here.
+/// CaseParams: the whole validated case file (run control, output, DEM, mesh, fluid, coupling).
 #pragma once
 
 #include <map>
 #include <optional>
 #include <string>
 
+#include "config/coupling_params.hpp"
 #include "config/dem_params.hpp"
 #include "config/fluid_params.hpp"
 #include "config/mesh_params.hpp"
@@ -37,9 +37,14 @@ struct CaseParams {
   bool has_dem = true;
   std::optional<MeshParams> mesh;   ///< the [mesh] table, if present
   std::optional<FluidParams> fluid; ///< the [fluid] table, if present (needs [mesh])
+  /// The [coupling] table (defaults when absent); used when coupled().
+  CouplingParams coupling;
   /// Case-file line of every key and table read, by key path ("dem.materials[1].density",
   /// "dem.fill[0]"); filled by load_case, empty for programmatically built params.
   std::map<std::string, int> key_lines;
+
+  /// A coupled (fluid-particle) case: [dem], [mesh] and [fluid].
+  bool coupled() const { return has_dem && fluid.has_value(); }
 
   /// Line of a key path, or 0 when unknown.
   int line_of(const std::string& key_path) const {

@@ -1,6 +1,7 @@
 /// The case-file schema entry points: parse the TOML, read [run], [output], [dem] (in
-/// dem_schema.cpp / dem_geometry_schema.cpp), [mesh] (mesh_schema.cpp) and [fluid]
-/// (fluid_schema.cpp), reject unknown top-level keys, cross-check.
+/// dem_schema.cpp / dem_geometry_schema.cpp), [mesh] (mesh_schema.cpp), [fluid]
+/// (fluid_schema.cpp) and [coupling] (coupling_schema.cpp), reject unknown top-level keys,
+/// cross-check.
 #include "config/case_schema.hpp"
 
 #include <fmt/format.h>
@@ -10,6 +11,7 @@
 #include <memory>
 
 #include "config/dem_schema.hpp"
+#include "config/coupling_schema.hpp"
 #include "config/fluid_schema.hpp"
 #include "config/mesh_schema.hpp"
 #include "config/toml_reader.hpp"
@@ -43,7 +45,7 @@ CaseParams read_case(const std::shared_ptr<const toml::table>& root_table,
   ReadContext ctx{file, &p.key_lines};
   TableReader root(root_table.get(), "", 1, ctx);
   // Top-level keys first, so that a misspelt table name is reported as such.
-  root.declare({"run", "output", "dem", "mesh", "fluid"});
+  root.declare({"run", "output", "dem", "mesh", "fluid", "coupling"});
   root.finish();
   read_run(root.table("run"), p.run);
   read_output(root.table("output"), p.output);
@@ -62,6 +64,16 @@ CaseParams read_case(const std::shared_ptr<const toml::table>& root_table,
   if (root.has("fluid")) {
     TableReader fluid = root.table("fluid");
     p.fluid = schema::read_fluid(fluid, root_table);
+  }
+
+  if (root.has("coupling") && !p.coupled())
+    root.fail("coupling",
+              "a [coupling] table needs [dem], [mesh] and [fluid] (the particles, the fluid "
+              "mesh and the fluid they are coupled with)");
+  if (p.coupled()) {
+    TableReader coupling = root.table("coupling");
+    p.coupling = schema::read_coupling(coupling);
+    schema::finish_coupled_case(p);
   }
 
   if (p.has_dem && p.run.t_end < p.dem.dt)

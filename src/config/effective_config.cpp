@@ -380,6 +380,13 @@ std::string effective_config_toml(const CaseParams& p) {
   if (p.has_dem) write_dem(w, p);
   if (p.mesh) write_mesh(w, *p.mesh, p.source_file);
   if (p.fluid) write_fluid(w, *p.fluid);
+  if (p.coupled()) {
+    w.header("[coupling]");
+    w.kv("loads", name(p.coupling.loads));
+    w.kv("blend_inside", boolean(p.coupling.blend_inside));
+    w.kv("blend_outside", boolean(p.coupling.blend_outside));
+    w.kv("bin_edge", num(p.coupling.bin_edge));
+  }
   return w.out;
 }
 

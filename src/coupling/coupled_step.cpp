@@ -72,7 +72,7 @@ void CoupledSystem::update_constraints(const std::vector<RigidSphere>& s) {
   fluid_->set_constraints(constraints_);
 }
 
-CoupledStepReport CoupledSystem::step(double dt) {
+long CoupledSystem::dem_steps_per(double dt) const {
   const double dt_dem = dem_->dt();
   const double ratio = dt / dt_dem;
   const long n_dem = std::lround(ratio);
@@ -80,26 +80,43 @@ CoupledStepReport CoupledSystem::step(double dt) {
     throw core::Error(fmt::format(
         "CoupledSystem::step: the fluid step {} s is not a whole multiple of the DEM step {} s",
         dt, dt_dem));
-  CoupledStepReport rep;
-  const std::vector<RigidSphere> s = spheres();
-  const int nl = mesh_->num_levels();
+  return n_dem;
+}
 
+CoupledStepReport CoupledSystem::step(double dt) {
+  dem_steps_per(dt);  // checked before anything changes
+  CoupledStepReport rep;
+  flag_and_constrain(rep);
+  fluid_step(dt, rep);
+  compute_loads(rep);
+  sub_cycle_dem(dt, rep);
+  return rep;
+}
+
+void CoupledSystem::flag_and_constrain(CoupledStepReport& rep) {
+  spheres_ = spheres();
+  const int nl = mesh_->num_levels();
   auto t0 = Clock::now();
-  for (int l = 0; l < nl; ++l) flag_elements(*bins_[static_cast<std::size_t>(l)], s,
-                                             flags_[static_cast<std::size_t>(l)]);
+  for (int l = 0; l < nl; ++l)
+    flag_elements(*bins_[static_cast<std::size_t>(l)], spheres_,
+                  flags_[static_cast<std::size_t>(l)]);
   timings_.flags += seconds_since(t0);
   rep.flagged_elements = flags_.back().marked.size();
 
   t0 = Clock::now();
-  update_constraints(s);
+  update_constraints(spheres_);
   timings_.constraints += seconds_since(t0);
   rep.constrained_faces = constraints_.back().faces.size();
+}
 
-  t0 = Clock::now();
+void CoupledSystem::fluid_step(double dt, CoupledStepReport& rep) {
+  const auto t0 = Clock::now();
   rep.fluid = fluid_->step(dt);
   timings_.fluid += seconds_since(t0);
+}
 
-  t0 = Clock::now();
+void CoupledSystem::compute_loads(CoupledStepReport& rep) {
+  const auto t0 = Clock::now();
   FluidFieldView view;
   view.level = &mesh_->finest();
   view.velocity = &fluid_->velocity();
@@ -107,13 +124,16 @@ CoupledStepReport CoupledSystem::step(double dt) {
   view.density = fluid_->setup().density;
   view.viscosity = fluid_->setup().viscosity;
   if (settings_.loads == LoadMethod::lebedev)
-    lebedev_loads(view, *bins_.back(), &flags_.back(), s, lebedev_302(), loads_,
+    lebedev_loads(view, *bins_.back(), &flags_.back(), spheres_, lebedev_302(), loads_,
                   &rep.points_outside);
   else
-    staircase_loads(view, flags_.back(), s, loads_);
+    staircase_loads(view, flags_.back(), spheres_, loads_);
   timings_.loads += seconds_since(t0);
+}
 
-  t0 = Clock::now();
+void CoupledSystem::sub_cycle_dem(double dt, CoupledStepReport& rep) {
+  const long n_dem = dem_steps_per(dt);
+  const auto t0 = Clock::now();
   dem::ParticleSet& p = dem_->particles();
   for (std::size_t i = 0; i < p.size(); ++i) {
     p.external_force[i] = loads_[i].force;
@@ -122,7 +142,6 @@ CoupledStepReport CoupledSystem::step(double dt) {
   for (long k = 0; k < n_dem; ++k) dem_->step();
   rep.dem_steps = n_dem;
   timings_.dem += seconds_since(t0);
-  return rep;
 }
 
 std::string added_mass_warning(double particle_density, double fluid_density, double dt,

@@ -57,8 +57,19 @@ class CoupledSystem {
                 CouplingSettings settings);
 
   /// One staggered step of size dt; dt must be a whole multiple of the DEM step dt_D (within
-  /// 1e-9 relative), else core::Error naming both.
+  /// 1e-9 relative), else core::Error naming both. The same as the four phases below in order.
   CoupledStepReport step(double dt);
+
+  /// The phases of step(), for a caller that wants to show or time them itself; called in this
+  /// order they are exactly step(). Each fills its part of `rep`.
+  /// 1-2. Element flags on every level and the velocity constraints from the particle state.
+  void flag_and_constrain(CoupledStepReport& rep);
+  /// 3. One fluid macro step of size dt under the constraints.
+  void fluid_step(double dt, CoupledStepReport& rep);
+  /// 4. Hydrodynamic force and torque of every particle from the new fluid state.
+  void compute_loads(CoupledStepReport& rep);
+  /// 5. dt / dt_D DEM steps with the loads held (core::Error if dt is not a whole multiple).
+  void sub_cycle_dem(double dt, CoupledStepReport& rep);
 
   /// The rigid spheres of the current DEM state (as the flags and constraints see them).
   std::vector<RigidSphere> spheres() const;
@@ -70,6 +81,7 @@ class CoupledSystem {
 
  private:
   void update_constraints(const std::vector<RigidSphere>& s);
+  long dem_steps_per(double dt) const;
 
   const mesh::MeshHierarchy* mesh_;
   fluid::NavierStokes* fluid_;
@@ -79,6 +91,7 @@ class CoupledSystem {
   std::vector<LevelFlags> flags_;                   ///< per level
   std::vector<fluid::FaceConstraints> constraints_; ///< per level
   std::vector<ParticleLoad> loads_;
+  std::vector<RigidSphere> spheres_;  ///< the particles as the last flag_and_constrain saw them
   CouplingTimings timings_;
 };
 

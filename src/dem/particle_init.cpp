@@ -211,6 +211,10 @@ std::vector<CsvRow> Builder::read_csv(const std::string& shown, const fs::path& 
   while (std::getline(in, text)) {
     ++line;
     if (!text.empty() && text.back() == '\r') text.pop_back();
+    // A comment is a line whose first non-blank character is '#' (it may contain commas).
+    if (const auto first = text.find_first_not_of(" \t");
+        first != std::string::npos && text[first] == '#')
+      continue;
     std::vector<std::string> fields;
     std::size_t start = 0;
     for (;;) {

@@ -234,6 +234,14 @@ void write_file(const fs::path& path, const Checkpoint& c) {
     h5::write_attribute(g.get(), "next_checkpoint", c.output.next_checkpoint);
     h5::write_attribute(g.get(), "frame_count", c.output.frame_count);
   }
+  if (c.fluid) {
+    {
+      h5::Group g = h5::create_group(f, "fluid");
+      write_fluid_state(g.get(), *c.fluid);
+    }
+    h5::Group g = h5::create_group(f, "time_stepping");
+    write_fluid_stepping(g.get(), c.fluid_stepping);
+  }
   file.close(fmt::format("cannot close '{}'", path.string()));
 }
 
@@ -309,6 +317,10 @@ Checkpoint read_file(const fs::path& path) {
     c.output.next_series = h5::read_attribute_int64(g.get(), "next_series");
     c.output.next_checkpoint = h5::read_attribute_int64(g.get(), "next_checkpoint");
     c.output.frame_count = h5::read_attribute_int64(g.get(), "frame_count");
+  }
+  if (h5::has_member(f, "fluid")) {
+    c.fluid = read_fluid_state(h5::open_group(f, "fluid").get());
+    c.fluid_stepping = read_fluid_stepping(h5::open_group(f, "time_stepping").get());
   }
   return c;
 }

@@ -16,16 +16,21 @@
 ///   /contacts/walls  particle_id, surface, tangential_spring, rolling_spring, jkr_a0, ...
 ///   /statistics  attrs contacts, wall_contacts, max_overlap_ratio, rebuilds, pair_list_size
 ///   /output      attrs next_frame, next_series, next_checkpoint, frame_count
+///   /fluid, /time_stepping  coupled (fluid-particle) runs only: the fluid solver's state
+///                (io::write_fluid_state of fluid_checkpoint.hpp) and the case's fluid step
+///                rules (io::write_fluid_stepping); absent in the checkpoint of a DEM run
 /// Every file is written to a temporary name, fsync'ed and renamed, so a kill at any moment
 /// never leaves a torn checkpoint under its final name. Reference: HDF5 1.10; POSIX rename(2).
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "core/error.hpp"
 #include "dem/dem_system.hpp"
+#include "io/fluid_checkpoint.hpp"
 #include "io/hdf5_file.hpp"
 
 namespace tumble::io {
@@ -43,6 +48,10 @@ struct Checkpoint {
   std::int64_t index = 0;  ///< sequence number of this checkpoint (0, 1, ...)
   dem::DemState dem;
   OutputCursor output;
+  /// Coupled runs: the fluid state (its time and steps are those of the coupled run, since
+  /// both advance together) and the fluid step rules of the case; empty for a DEM run.
+  std::optional<FluidCheckpoint> fluid;
+  FluidTimeStepping fluid_stepping;
 };
 
 inline constexpr std::int64_t kCheckpointVersion = 1;

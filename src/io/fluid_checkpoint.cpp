@@ -63,6 +63,8 @@ std::vector<std::string> member_names(hid_t g) {
   return names;
 }
 
+std::string cfl_text(double cfl) { return cfl > 0 ? fmt::format("{}", cfl) : "none"; }
+
 }  // namespace
 
 MeshSignature mesh_signature(const mesh::MeshLevel& m, std::int64_t levels) {
@@ -223,6 +225,34 @@ FluidCheckpoint read_fluid_checkpoint(const fs::path& path, const MeshSignature&
   if (const std::string why = signature_mismatch(c.mesh, expected); !why.empty())
     throw core::InputError(path.string(), 0, "", "checkpoint written for another mesh: " + why);
   return c;
+}
+
+std::string stepping_mismatch(const FluidTimeStepping& a, const FluidTimeStepping& b) {
+  if (a.scheme != b.scheme)
+    return fmt::format("time scheme fluid.time.scheme differs: {} in the checkpoint, {} in the "
+                       "case",
+                       a.scheme, b.scheme);
+  if (a.dt != b.dt)
+    return fmt::format("time step fluid.time.dt differs: {} s in the checkpoint, {} s in the case",
+                       a.dt, b.dt);
+  if (a.cfl != b.cfl)
+    return fmt::format("step limit fluid.time.cfl differs: {} in the checkpoint, {} in the case",
+                       cfl_text(a.cfl), cfl_text(b.cfl));
+  return {};
+}
+
+void write_fluid_stepping(hid_t loc, const FluidTimeStepping& s) {
+  h5::write_attribute(loc, "dt", s.dt);
+  h5::write_attribute(loc, "scheme", s.scheme);
+  h5::write_attribute(loc, "cfl", s.cfl);
+}
+
+FluidTimeStepping read_fluid_stepping(hid_t loc) {
+  FluidTimeStepping s;
+  s.dt = h5::read_attribute_double(loc, "dt");
+  s.scheme = h5::read_attribute_string(loc, "scheme");
+  s.cfl = h5::read_attribute_double(loc, "cfl");
+  return s;
 }
 
 }  // namespace tumble::io

@@ -48,6 +48,24 @@ MeshSignature mesh_signature(const mesh::MeshLevel& m, std::int64_t levels);
 /// 32768").
 std::string signature_mismatch(const MeshSignature& checkpoint, const MeshSignature& mesh);
 
+/// The step-size rules of a fluid or coupled run ([fluid.time]); a restart must use the same.
+struct FluidTimeStepping {
+  double dt = 0.0;     ///< fluid.time.dt [s]
+  std::string scheme;  ///< fluid.time.scheme (fluid::to_string of the TimeScheme)
+  double cfl = 0.0;    ///< fluid.time.cfl; 0 = none
+};
+
+/// Empty when `checkpoint` and `case_stepping` are the same, else a sentence naming the
+/// first difference ("time step fluid.time.dt differs: 0.1 s in the checkpoint, 0.05 s in the
+/// case"). Compared exactly (a restart with another step is not the same run).
+std::string stepping_mismatch(const FluidTimeStepping& checkpoint,
+                              const FluidTimeStepping& case_stepping);
+
+/// The attributes dt, scheme, cfl of a group (the /time_stepping of fluid and coupled run
+/// checkpoints); read: core::Error when one is missing.
+void write_fluid_stepping(hid_t loc, const FluidTimeStepping& s);
+FluidTimeStepping read_fluid_stepping(hid_t loc);
+
 struct FluidCheckpoint {
   double time = 0.0;       ///< simulated time [s]
   std::int64_t steps = 0;  ///< macro steps done

@@ -21,8 +21,6 @@ namespace {
 constexpr const char* kFormat = "tumble-fluid-run-checkpoint";
 constexpr const char* kDemFormat = "tumble-checkpoint";  // checkpoint_file.cpp
 
-std::string cfl_text(double cfl) { return cfl > 0 ? fmt::format("{}", cfl) : "none"; }
-
 void write_file(const fs::path& path, const FluidRunCheckpoint& c) {
   h5::File file = h5::create_file(path);
   const hid_t f = file.get();
@@ -38,9 +36,7 @@ void write_file(const fs::path& path, const FluidRunCheckpoint& c) {
   }
   {
     h5::Group g = h5::create_group(f, "time_stepping");
-    h5::write_attribute(g.get(), "dt", c.stepping.dt);
-    h5::write_attribute(g.get(), "scheme", c.stepping.scheme);
-    h5::write_attribute(g.get(), "cfl", c.stepping.cfl);
+    write_fluid_stepping(g.get(), c.stepping);
   }
   {
     h5::Group g = h5::create_group(f, "output");
@@ -65,7 +61,11 @@ FluidRunCheckpoint read_file(const fs::path& path) {
       H5Aexists(f, "format") > 0 ? h5::read_attribute_string(f, "format") : std::string();
   if (format == kDemFormat)
     throw core::InputError(path.string(), 0, "",
-                           "this is the checkpoint of a DEM run; the case is a fluid-only case");
+                           h5::has_member(f, "fluid")
+                               ? "this is the checkpoint of a coupled (fluid-particle) run; the "
+                                 "case is a fluid-only case"
+                               : "this is the checkpoint of a DEM run; the case is a fluid-only "
+                                 "case");
   if (format != kFormat)
     throw core::Error(fmt::format("not a checkpoint of a fluid run (no attribute format = '{}')",
                                   kFormat));
@@ -78,10 +78,7 @@ FluidRunCheckpoint read_file(const fs::path& path) {
   c.index = non_negative(f, "index");
   c.fluid = read_fluid_state(h5::open_group(f, "fluid").get());
   {
-    h5::Group g = h5::open_group(f, "time_stepping");
-    c.stepping.dt = h5::read_attribute_double(g.get(), "dt");
-    c.stepping.scheme = h5::read_attribute_string(g.get(), "scheme");
-    c.stepping.cfl = h5::read_attribute_double(g.get(), "cfl");
+    c.stepping = read_fluid_stepping(h5::open_group(f, "time_stepping").get());
   }
   {
     h5::Group g = h5::open_group(f, "output");
@@ -94,20 +91,6 @@ FluidRunCheckpoint read_file(const fs::path& path) {
 }
 
 }  // namespace
-
-std::string stepping_mismatch(const FluidTimeStepping& a, const FluidTimeStepping& b) {
-  if (a.scheme != b.scheme)
-    return fmt::format("time scheme fluid.time.scheme differs: {} in the checkpoint, {} in the "
-                       "case",
-                       a.scheme, b.scheme);
-  if (a.dt != b.dt)
-    return fmt::format("time step fluid.time.dt differs: {} s in the checkpoint, {} s in the case",
-                       a.dt, b.dt);
-  if (a.cfl != b.cfl)
-    return fmt::format("step limit fluid.time.cfl differs: {} in the checkpoint, {} in the case",
-                       cfl_text(a.cfl), cfl_text(b.cfl));
-  return {};
-}
 
 void write_fluid_run_checkpoint(const fs::path& path, const FluidRunCheckpoint& c) {
   write_file_atomic(path, [&](const fs::path& tmp) { write_file(tmp, c); });

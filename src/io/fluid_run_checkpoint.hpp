@@ -11,6 +11,7 @@
 ///   /output        attrs next_frame, next_series, next_checkpoint, frame_count
 /// Files are numbered and linked as the DEM run's (OUTDIR/checkpoints/checkpoint_NNNNNN.h5,
 /// OUTDIR/checkpoint_latest.h5), each written to a temporary name, fsync'ed and renamed.
+/// (FluidTimeStepping and stepping_mismatch are in fluid_checkpoint.hpp.)
 /// Reference: HDF5 1.10; POSIX link(2), rename(2).
 #pragma once
 
@@ -22,19 +23,6 @@
 #include "io/fluid_checkpoint.hpp"
 
 namespace tumble::io {
-
-/// The step-size rules of a fluid run ([fluid.time]); a restart must use the same.
-struct FluidTimeStepping {
-  double dt = 0.0;     ///< fluid.time.dt [s]
-  std::string scheme;  ///< fluid.time.scheme (fluid::to_string of the TimeScheme)
-  double cfl = 0.0;    ///< fluid.time.cfl; 0 = none
-};
-
-/// Empty when `checkpoint` and `case_stepping` are the same, else a sentence naming the
-/// first difference ("time step fluid.time.dt differs: 0.1 s in the checkpoint, 0.05 s in the
-/// case"). Compared exactly (a restart with another step is not the same run).
-std::string stepping_mismatch(const FluidTimeStepping& checkpoint,
-                              const FluidTimeStepping& case_stepping);
 
 struct FluidRunCheckpoint {
   std::string case_name;

@@ -2,7 +2,10 @@
 /// exit status, stdout and stderr; small file helpers shared by the CLI tests.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
+
+#include <algorithm>
 
 #include <cstdio>
 #include <cstdlib>
@@ -69,6 +72,24 @@ inline std::vector<std::string> prefixed_lines(const std::string& out, const std
   for (std::string l; std::getline(in, l);)
     if (l.rfind(key + " ", 0) == 0) found.push_back(l.substr(key.size() + 1));
   return found;
+}
+
+/// `text` with the first `from` replaced by `to` (a test failure when `from` is missing).
+inline std::string replace_once(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t pos = text.find(from);
+  if (pos == std::string::npos) {
+    ADD_FAILURE() << "case lacks: " << from;
+    return text;
+  }
+  text.replace(pos, from.size(), to);
+  return text;
+}
+
+/// 1-based line of the first occurrence of `needle` in `text` (0 if absent).
+inline int line_containing(const std::string& text, const std::string& needle) {
+  const std::size_t pos = text.find(needle);
+  if (pos == std::string::npos) return 0;
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + pos, '\n'));
 }
 
 }  // namespace tumble::test

@@ -7,8 +7,8 @@
 /// run's solvers.txt; the CFL limit gives the closed-form first step and the last step ends at
 /// t_end; steady_tol stops a Stokes run early; SIGINT stops with status 130 after a complete
 /// last row; a diverging pressure solve exits 3; bad solver keys, part names, a missing
-/// --restart checkpoint, mesh-only and DEM + fluid cases exit 2 naming file, line and key and
-/// write nothing.
+/// --restart checkpoint, mesh-only cases and a [coupling] without [dem] exit 2 naming file,
+/// line and key and write nothing.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -29,7 +29,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using Result = tumble::test::CliResult;
+using tumble::test::line_containing;
 using tumble::test::listing;
+using tumble::test::replace_once;
 using tumble::test::slurp;
 
 const std::string kTmp = std::string(TUMBLE_TEST_TMP) + "/fluid_cli_" + std::to_string(getpid());
@@ -76,20 +78,6 @@ name = "centre"
 position = [0.5, 0.5, 0.5]
 )";
 
-std::string replace_once(std::string text, const std::string& from, const std::string& to) {
-  const std::size_t pos = text.find(from);
-  EXPECT_NE(pos, std::string::npos) << "case lacks: " << from;
-  if (pos != std::string::npos) text.replace(pos, from.size(), to);
-  return text;
-}
-
-int line_containing(const std::string& text, const std::string& needle) {
-  const std::size_t pos = text.find(needle);
-  if (pos == std::string::npos) return 0;
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + pos, '\n'));
-}
-
-/// A fresh folder with case.toml.
 std::string make_case(const std::string& name, const std::string& text) {
   const std::string dir = kTmp + "/" + name;
   fs::remove_all(dir);
@@ -408,29 +396,12 @@ TEST(FluidRunCli, BadInputExits2NamingFileLineAndKeyAndWritesNothing) {
                  "case.toml:" + std::to_string(line_containing(mesh_only, "[mesh]")) +
                      ": the case has a [mesh] but neither a [dem] nor a [fluid] table: nothing "
                      "to run");
-  const std::string dem = R"(
-[dem]
-dt = 1e-5
-domain_min = [0, 0, 0]
-domain_max = [1, 1, 1]
-[[dem.materials]]
-name = "glass"
-youngs_modulus = 1e7
-density = 2500
-tangential_stiffness = 1e3
-rolling_stiffness = 1e-6
-[[dem.fill]]
-kind = "lattice"
-region_min = [0.1, 0.1, 0.1]
-region_max = [0.9, 0.9, 0.9]
-count = 8
-radius = 0.01
-material = "glass"
-)";
-  const std::string both = kLid + dem;
-  expect_refused("dem_and_fluid", both, "run case.toml",
-                 "case.toml:" + std::to_string(line_containing(both, "[fluid]")) +
-                     ": a case with both [dem] and [fluid] needs the fluid-particle coupling");
+  // A coupling table needs particles (coupled runs: tests/unit/app/coupled_run_cli_test.cpp).
+  const std::string coupling = kLid + "\n[coupling]\nloads = \"staircase\"\n";
+  for (const char* cmd : {"check case.toml", "run case.toml"})
+    expect_refused("coupling_without_dem", coupling, cmd,
+                   "case.toml:" + std::to_string(line_containing(coupling, "[coupling]")) +
+                       ": key 'coupling': a [coupling] table needs [dem], [mesh] and [fluid]");
 }
 
 }  // namespace

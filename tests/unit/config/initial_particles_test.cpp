@@ -240,8 +240,10 @@ const std::string kCsvCase = "[dem.particles]\nfile = \"particles.csv\"\n";
 TEST(CsvParticles, ColumnsInAnyOrderCommentsAndMaterials) {
   const std::string csv =
       "# two spheres\n"
+      "  # a comment may hold commas: x, y, z\n"
       "material, radius, x, y, z, vx, vy, vz, wx, wy, wz\n"
       "\n"
+      "# steel, 0.02, 9, 9, 9, 0, 0, 0, 0, 0, 0 (a row commented out)\n"
       "steel, 0.02, 0.5, 0.5, 0.5, 1, 2, 3, 4, 5, 6\r\n"
       "glass, 1e-2, 0.2, 0.3, 0.4, -1, -2, -3, 0, 0, +7.5\n";
   const dem::ParticleSet s = dem::make_initial_particles(load("csv_ok", kCsvCase, csv));

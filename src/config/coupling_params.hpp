@@ -1,0 +1,31 @@
+/// CouplingParams: the validated [coupling] table of a case file (docs/case-file.md, section
+/// "Coupling"): the settings of the fictitious boundary coupling of a case with [dem], [mesh]
+/// and [fluid] (DESIGN.md section 4; seed sections 4.1-4.2): the hydrodynamic load method
+/// (AP1: Lebedev quadrature of the element-mean stress (P22)-(P23); AP2: staircase surface
+/// (P24)-(P25)), which velocity blends of (P27)-(P28) are used, and the element bin size.
+/// Plain data (config sits below coupling); src/app/coupled_run.cpp maps it onto
+/// coupling::CouplingSettings.
+#pragma once
+
+#include <array>
+
+#include "config/enum_names.hpp"
+
+namespace tumble::config {
+
+enum class LoadMethodChoice { lebedev, staircase };
+
+template <>
+struct EnumNames<LoadMethodChoice> {
+  static constexpr std::array<EnumEntry<LoadMethodChoice>, 2> entries{
+      {{"lebedev", LoadMethodChoice::lebedev}, {"staircase", LoadMethodChoice::staircase}}};
+};
+
+struct CouplingParams {
+  LoadMethodChoice loads = LoadMethodChoice::lebedev;  ///< AP1 (lebedev) or AP2 (staircase)
+  bool blend_inside = true;   ///< (P27) area-fraction blend on inside faces next to the fluid
+  bool blend_outside = true;  ///< (P28) exp(-Re_p |alpha|) blend on boundary-element faces
+  double bin_edge = 0;        ///< element-bin cell edge [m]; 0 = two element sizes per level
+};
+
+}  // namespace tumble::config

@@ -1,0 +1,258 @@
+/// `tumble run` and `tumble check` of coupled fluid-particle cases (app/coupled_run.hpp,
+/// app/coupled_run_output.hpp, config/coupling_schema.hpp; docs/case-file.md "Coupling") on a
+/// closed 40 mm cube of 8^3 elements with one sphere (d = 15 mm, rho 1120 kg/m^3) in the ten
+/// Cate E4 oil, released at rest:
+///  - a run exits 0 and writes every documented file: coupling.csv with its header and one row
+///    per step plus t = 0, fluid.csv and series.csv with as many rows, fluid and particle
+///    frames together; the sphere sinks (vz < 0) and the hydrodynamic force opposes the motion
+///    (fz > 0) but stays below the net weight (rho_p - rho_f) V g, since the sphere accelerates
+///    downwards from rest; the effective configuration has the [coupling] table and
+///    dem.fluid_density = fluid.density (filled in);
+///  - `check` reports the coupling and the sub-cycling;
+///  - a run continued from a checkpoint writes the same rows as the straight run, bit for bit;
+///  - input errors (fluid step not a multiple of the DEM step, a differing dem.fluid_density,
+///    fluid.time.cfl, a particle outside the mesh, a DEM checkpoint for a coupled case and a
+///    coupled checkpoint for a DEM or fluid-only case) exit 2 naming file, line and key.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/cli_run.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using Result = tumble::test::CliResult;
+using tumble::test::line_containing;
+using tumble::test::listing;
+using tumble::test::replace_once;
+using tumble::test::slurp;
+
+const std::string kTmp =
+    std::string(TUMBLE_TEST_TMP) + "/coupled_cli_" + std::to_string(getpid());
+
+Result tumble(const std::string& args, const std::string& cwd) {
+  return tumble::test::run_tumble(args, cwd, kTmp + "/capture");
+}
+
+const std::string kRunAndOutput = R"([run]
+name = "cube"
+t_end = 0.05
+progress_interval = 1e-9
+checkpoint_interval = 0.03
+
+[output]
+directory = "out"
+frame_interval = 0.02
+)";
+
+const std::string kMeshAndFluid = R"(
+[mesh]
+kind = "box"
+cells = [2, 2, 2]
+upper = [0.04, 0.04, 0.04]
+refinements = 2
+
+[fluid]
+density = 960.0
+viscosity = 0.058
+
+[fluid.time]
+dt = 0.01
+)";
+
+const std::string kCoupling = R"(
+[coupling]
+loads = "staircase"
+)";
+
+const std::string kDem = R"(
+[dem]
+dt = 1e-4
+domain_min = [0, 0, 0]
+domain_max = [0.04, 0.04, 0.04]
+
+[[dem.materials]]
+name = "nylon"
+youngs_modulus = 1e7
+density = 1120
+tangential_stiffness = 1e3
+rolling_stiffness = 1e-4
+
+[[dem.walls]]
+kind = "box"
+material = "nylon"
+box_min = [0, 0, 0]
+box_max = [0.04, 0.04, 0.04]
+
+[[dem.fill]]
+kind = "lattice"
+region_min = [0.0125, 0.0125, 0.015]
+region_max = [0.0275, 0.0275, 0.03]
+count = 1
+radius = 0.0075
+material = "nylon"
+)";
+
+const std::string kCube = kRunAndOutput + kMeshAndFluid + kCoupling + kDem;
+
+std::string make_case(const std::string& name, const std::string& text) {
+  const std::string dir = kTmp + "/" + name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir + "/case.toml") << text;
+  return dir;
+}
+
+std::vector<std::string> lines(const std::string& path) {
+  std::vector<std::string> out;
+  std::istringstream in(slurp(path));
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+std::vector<double> fields(const std::string& line) {
+  std::vector<double> out;
+  std::stringstream s(line);
+  for (std::string f; std::getline(s, f, ',');) out.push_back(std::stod(f));
+  return out;
+}
+
+void expect_refused(const std::string& name, const std::string& text, const std::string& args,
+                    const std::string& fragment, const std::string& setup_from = "") {
+  const std::string dir = make_case(name, text);
+  if (!setup_from.empty()) fs::copy_file(setup_from, dir + "/given.h5");
+  const auto before = listing(dir);
+  const Result r = tumble(args, dir);
+  EXPECT_EQ(r.status, 2) << name << ": " << r.err;
+  EXPECT_NE(r.err.find(fragment), std::string::npos) << name << ": " << r.err;
+  EXPECT_TRUE(r.out.empty()) << name << ": " << r.out;
+  EXPECT_EQ(listing(dir), before) << name;
+}
+
+TEST(CoupledRunCli, RunWritesTheCoupledOutputAndTheSphereSinks) {
+  const std::string dir = make_case("run", kCube);
+  const Result r = tumble("run case.toml --threads 1", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("density ratio rho_p / rho_f: nylon 1.167"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("is below 1.5"), std::string::npos) << r.err;  // the added-mass warning
+  EXPECT_NE(r.err.find("coupled run summary: 5 steps"), std::string::npos) << r.err;
+  const std::string out = dir + "/out";
+  for (const char* f : {"case.effective.toml", "solvers.txt", "fluid.csv", "series.csv",
+                        "coupling.csv", "fluid.xdmf", "particles.xdmf", "walls.xdmf",
+                        "summary.txt", "checkpoint_latest.h5"})
+    EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+
+  const std::vector<std::string> c = lines(out + "/coupling.csv");
+  ASSERT_EQ(c.size(), 7u);  // header, t = 0 and 5 steps
+  EXPECT_EQ(c[0], "time,id,radius,x,y,z,vx,vy,vz,wx,wy,wz,fx,fy,fz,tx,ty,tz");
+  EXPECT_EQ(lines(out + "/fluid.csv").size(), 7u);
+  EXPECT_EQ(lines(out + "/series.csv").size(), 7u);
+  const std::vector<double> last = fields(c.back());
+  ASSERT_EQ(last.size(), 18u);
+  EXPECT_NEAR(last[0], 0.05, 1e-12);
+  EXPECT_EQ(last[2], 0.0075);
+  const double vz = last[8], fz = last[14];
+  // Net weight (rho_p - rho_f) V g of the sphere (P3).
+  const double volume = 4.0 / 3.0 * std::numbers::pi * std::pow(0.0075, 3);
+  const double weight = (1120.0 - 960.0) * volume * 9.81;
+  EXPECT_LT(vz, 0.0);
+  // The force opposes the motion and, while the sphere still accelerates, is below the net
+  // weight; the free-fall bound: |vz| < (rho_p - rho_f) g t / rho_p.
+  EXPECT_GT(fz, 0.0);
+  EXPECT_LT(fz, weight);
+  EXPECT_LT(-vz, (1120.0 - 960.0) / 1120.0 * 9.81 * 0.05);
+
+  // Frames at 0, 0.02, 0.04 and the end, fluid and particles together.
+  auto count = [](const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count(slurp(out + "/fluid.xdmf"), "<Time Value="), 4u);
+  EXPECT_EQ(count(slurp(out + "/particles.xdmf"), "<Time Value="), 4u);
+  const std::string effective = slurp(out + "/case.effective.toml");
+  EXPECT_NE(effective.find("[coupling]\nloads = \"staircase\""), std::string::npos) << effective;
+  EXPECT_NE(effective.find("fluid_density = 960.0"), std::string::npos) << effective;
+}
+
+TEST(CoupledRunCli, CheckReportsTheCouplingAndTheSubCycling) {
+  const std::string dir = make_case("check", kCube);
+  const Result r = tumble("check case.toml", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("coupling: loads staircase (AP2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("fluid dt = 0.01 s = 100 DEM steps of 0.0001 s; buoyancy with rho_f = "
+                       "960 kg/m^3"),
+            std::string::npos)
+      << r.out;
+}
+
+TEST(CoupledRunCli, RestartFromACheckpointWritesTheStraightRunsRows) {
+  const std::string dir = make_case("restart", kCube);
+  ASSERT_EQ(tumble("run case.toml -o straight --threads 1", dir).status, 0);
+  const std::string ckpt = dir + "/straight/checkpoints/checkpoint_000000.h5";  // t = 0.03
+  ASSERT_TRUE(fs::exists(ckpt));
+  const Result r = tumble("run case.toml -o again --threads 2 --restart " + ckpt, dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* f : {"coupling.csv", "fluid.csv", "series.csv"}) {
+    const std::vector<std::string> a = lines(dir + "/straight/" + f);
+    const std::vector<std::string> b = lines(dir + "/again/" + f);
+    // A restart into an empty folder writes the header and the rows after the checkpoint:
+    // steps 4 and 5 (one row each; coupling.csv has one particle).
+    ASSERT_EQ(b.size(), 3u) << f;
+    EXPECT_EQ(b[0], a[0]) << f;
+    EXPECT_EQ(b[1], a[a.size() - 2]) << f;  // bit for bit (17 significant digits)
+    EXPECT_EQ(b[2], a[a.size() - 1]) << f;
+  }
+}
+
+TEST(CoupledRunCli, BadInputExits2NamingFileLineAndKeyAndWritesNothing) {
+  const std::string not_multiple = replace_once(kCube, "dt = 1e-4", "dt = 3e-4");
+  expect_refused("not_multiple", not_multiple, "check case.toml",
+                 "case.toml:" + std::to_string(line_containing(not_multiple, "dt = 0.01")) +
+                     ": key 'fluid.time.dt': the fluid step 0.01 s must be a whole multiple of "
+                     "the DEM step dem.dt = 0.0003 s");
+  const std::string density = replace_once(kCube, "dt = 1e-4\n", "dt = 1e-4\nfluid_density = 1000\n");
+  expect_refused("density", density, "run case.toml",
+                 "case.toml:" + std::to_string(line_containing(density, "fluid_density")) +
+                     ": key 'dem.fluid_density': 1000 kg/m^3 differs from fluid.density = 960");
+  const std::string cfl = replace_once(kCube, "dt = 0.01\n", "dt = 0.01\ncfl = 0.5\n");
+  expect_refused("cfl", cfl, "run case.toml",
+                 "case.toml:" + std::to_string(line_containing(cfl, "cfl")) +
+                     ": key 'fluid.time.cfl': not used by a coupled case");
+  const std::string outside = replace_once(kCube, "upper = [0.04, 0.04, 0.04]",
+                                           "upper = [0.04, 0.04, 0.02]");
+  expect_refused("outside", outside, "run case.toml",
+                 "case.toml:" + std::to_string(line_containing(outside, "[mesh]")) +
+                     ": key 'mesh': particle 0 (centre (0.02, 0.02, 0.0225) m, radius 0.0075 m) "
+                     "is not inside the mesh's bounding box");
+
+  // Checkpoints of other kinds of run.
+  const std::string dem_only = kRunAndOutput + kDem;
+  const std::string dem_dir = make_case("dem_run", dem_only);
+  ASSERT_EQ(tumble("run case.toml -o res", dem_dir).status, 0);
+  expect_refused("dem_checkpoint", kCube, "run case.toml --restart given.h5",
+                 "given.h5: this is the checkpoint of a DEM run; the case is a coupled "
+                 "(fluid-particle) case",
+                 dem_dir + "/res/checkpoint_latest.h5");
+  const std::string coupled_dir = make_case("coupled_run", kCube);
+  ASSERT_EQ(tumble("run case.toml -o res", coupled_dir).status, 0);
+  const std::string coupled_ckpt = coupled_dir + "/res/checkpoint_latest.h5";
+  expect_refused("to_dem", dem_only, "run case.toml --restart given.h5",
+                 "given.h5: this is the checkpoint of a coupled (fluid-particle) run; the case "
+                 "is a DEM-only case",
+                 coupled_ckpt);
+  expect_refused("to_fluid", kRunAndOutput + kMeshAndFluid, "run case.toml --restart given.h5",
+                 "given.h5: this is the checkpoint of a coupled (fluid-particle) run; the case "
+                 "is a fluid-only case",
+                 coupled_ckpt);
+}
+
+}  // namespace
