@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
-# Runs the main demonstration case and plots it. Called by `make demo` after the build.
-# Until the fluid coupling exists the demonstration is the DEM pile (cases/dem_pile).
+# Runs the main demonstration case and plots it. Called by `make demo` after the build:
+# a small ten Cate E4 settling run (cases/ten_cate_e4/case_demo.toml, 30 x 30 x 48 elements,
+# a few minutes on 2 cores), its settling velocity and gap against the experiment as a PNG,
+# and the ParaView output.
 set -euo pipefail
 build_dir=${1:-build/release}
 cd "$(dirname "$0")/.."
-out=out/dem_pile
+out=out/ten_cate_e4_demo
 rm -rf "$out"
-"$build_dir/tumble" run cases/dem_pile/case.toml -o "$out"
-python3 tools/plot_series.py "$out/series.csv" -o "$out/kinetic_energy.png"
+"$build_dir/tumble" run cases/ten_cate_e4/case_demo.toml -o "$out"
+python3 tools/plot_ten_cate.py "$out" --case E4 -o "$out/settling_velocity.png"
 echo
 echo "demo finished:"
-echo "  ParaView:  $out/particles.xdmf  (and $out/walls.xdmf)"
-echo "  plot:      $out/kinetic_energy.png"
-echo "  series:    $out/series.csv"
+echo "  plot:      $out/settling_velocity.png  (settling velocity and gap vs the experiment)"
+echo "  ParaView:  $out/fluid.xdmf, $out/particles.xdmf (and $out/walls.xdmf)"
+echo "  series:    $out/coupling.csv (sphere position, velocity, hydrodynamic force), $out/fluid.csv"

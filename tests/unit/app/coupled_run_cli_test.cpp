@@ -9,7 +9,8 @@
 ///    downwards from rest; the effective configuration has the [coupling] table and
 ///    dem.fluid_density = fluid.density (filled in);
 ///  - `check` reports the coupling and the sub-cycling;
-///  - a run continued from a checkpoint writes the same rows as the straight run, bit for bit;
+///  - a run continued from a checkpoint writes the same rows as the straight run, bit for bit,
+///    and two identical runs write identical files;
 ///  - input errors (fluid step not a multiple of the DEM step, a differing dem.fluid_density,
 ///    fluid.time.cfl, a particle outside the mesh, a DEM checkpoint for a coupled case and a
 ///    coupled checkpoint for a DEM or fluid-only case) exit 2 naming file, line and key.
@@ -210,6 +211,17 @@ TEST(CoupledRunCli, RestartFromACheckpointWritesTheStraightRunsRows) {
     EXPECT_EQ(b[0], a[0]) << f;
     EXPECT_EQ(b[1], a[a.size() - 2]) << f;  // bit for bit (17 significant digits)
     EXPECT_EQ(b[2], a[a.size() - 1]) << f;
+  }
+}
+
+TEST(CoupledRunCli, TwoIdenticalRunsWriteIdenticalRows) {
+  const std::string dir = make_case("twice", kCube);
+  ASSERT_EQ(tumble("run case.toml -o first --threads 2", dir).status, 0);
+  ASSERT_EQ(tumble("run case.toml -o second --threads 2", dir).status, 0);
+  for (const char* f : {"coupling.csv", "fluid.csv", "series.csv"}) {
+    const std::string a = slurp(dir + "/first/" + f);
+    EXPECT_FALSE(a.empty()) << f;
+    EXPECT_EQ(a, slurp(dir + "/second/" + f)) << f;  // byte for byte
   }
 }
 
