@@ -172,7 +172,18 @@ void lebedev_loads(const FluidFieldView& f, const ElementBins& bins, const Level
         ++missed;
         continue;
       }
-      const Vec3 t = mean_stress(f, e, scratch).traction(n);
+      // Momentum balance of the fluid between the particle and the sphere r*, which moves
+      // with U: F = int_{r*} [sigma n - rho u ((u - U) . n)] dA - d/dt int_shell rho u dV;
+      // the flux term with the element mean velocity u_T (mean of the six face values).
+      const auto& faces = m.elem_faces[static_cast<std::size_t>(e)];
+      Vec3 u;
+      for (int lf = 0; lf < 6; ++lf) {
+        const auto face = static_cast<std::size_t>(faces[static_cast<std::size_t>(lf)]);
+        u += Vec3{(*f.velocity)[0][face], (*f.velocity)[1][face], (*f.velocity)[2][face]};
+      }
+      u = (1.0 / 6.0) * u;
+      const Vec3 t = mean_stress(f, e, scratch).traction(n) -
+                     (f.density * core::dot(u - sp.velocity, n)) * u;
       force += rule.weights[k] * t;
       torque += rule.weights[k] * core::cross(r_star * n, t);
     }

@@ -18,10 +18,13 @@
 ///    constant stress gives no load, and force and torque through concentric spheres are equal
 ///    where the stress has no sources (div sigma = 0, steady Stokes flow), so the shift costs
 ///    no area, only the O(h) error of the fluid's element-mean stress a little further out.
-///    Where the stress has sources in the shell R < r < r* (fluid accelerating with the
-///    particle: div sigma = rho Du/Dt; a hydrostatic pressure) their integral over the shell,
-///    about rho_f (V(r*) - V) a, is included in the load (not corrected; r* - R is one to two
-///    element sizes);
+///    With inertia the momentum balance of the fluid in the shell R < r < r* (the sphere r*
+///    moving with U) gives F = int_{r*} [sigma n - rho u ((u - U) . n)] dA
+///    - d/dt int_shell rho u dV: the convective momentum flux through the moving sphere is
+///    added (u = the element mean of the six face values; it vanishes for Stokes flow and at
+///    r* = R, where u = U + omega x r, and it matters at Re ~ 30, where u - U at r* ~ 1.5 R is
+///    of the order of U); the shell's momentum change, about rho_f (V(r*) - V) a while the
+///    particle accelerates, is not corrected (r* - R is one to two element sizes);
 ///    a point (or moved point) outside the mesh is skipped and counted;
 ///  - AP2 (P24)-(P25): the staircase surface of the element faces between elements flagged
 ///    +-(i+1) and elements not flagged for particle i; traction t_j = <sigma> n_j with the

@@ -392,7 +392,10 @@ Vec3 rotating_velocity(const Vec3& x, const Vec3& omega, bool rigid_inside) {
 }
 
 constexpr double kMu = 0.1;
-constexpr double kRho = 1000.0;
+/// Re = rho |U| R / mu = 0.01 (U = 0.2, R = 0.5): the Stokes fields are the flow at this
+/// density, and AP1's convective momentum flux through its sphere r* (hydrodynamic_loads.hpp),
+/// O(Re) of the viscous load, stays below the asserted errors.
+constexpr double kRho = 0.01;
 
 struct Series {
   std::array<double, 3> main{};   // signed relative error of the asserted load
