@@ -1,0 +1,103 @@
+/// ten Cate E4 on the demonstration mesh (cases/ten_cate_e4/case_demo.toml: 32 x 32 x 48
+/// elements, d / h = 4.6, dt = 10 ms), run by `tumble run` to t = 1 s (past the peak, before
+/// the impact at ~1.2 s) with AP1 and with AP2 (shared/reference/ten_cate.md; validation runs
+/// in docs/validation.md, "ten Cate"):
+///  - AP1's peak settling velocity lies in the band that the mesh series of docs/validation.md
+///    gives for d / h = 4.6 (see kAp1Band);
+///  - AP2's peak agrees with AP1's within the band kAp2OverAp1 (the staircase's drag deficit,
+///    measured in tests/unit/coupling/hydrodynamic_loads_test.cpp, makes it settle faster);
+///  - the sphere stays near the box axis (the set-up is symmetric about it).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "support/cli_run.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using tumble::test::replace_once;
+using tumble::test::slurp;
+
+/// Table II of ten Cate et al. (2002): the measured peak velocity of E4 [m/s].
+constexpr double kTableII = 0.1222;
+
+/// Band of AP1's peak on the 32 x 32 x 48 mesh, relative to Table II. Measured (docs/validation.md,
+/// "ten Cate", E4 table): 32 x 32 x 48 +1.8 %, 40 x 40 x 64 -4.3 %; the peak moves by several per
+/// cent between these coarse meshes (the sphere r* of AP1 and the flagged elements change with
+/// d / h), and the seed paper's discrepancy was 8 %. The band [-6 %, +8 %] holds both coarse
+/// results with 2 % to spare below and 6 % above (the direction a load deficit would push it).
+constexpr double kAp1Low = 0.94, kAp1High = 1.08;
+/// AP2 / AP1 peak ratio band on this mesh: AP2's staircase loads are one-sided low (the Stokes
+/// load test with the rigid interior: drag -17 % at h = R / 4, -14 % at R / 16;
+/// tests/unit/coupling/hydrodynamic_loads_test.cpp), so AP2 settles faster, by 29 % here
+/// (0.1601 vs 0.1244 m/s) where h = R / 2.3. Asserted: AP2 faster than AP1, by at most 40 %.
+constexpr double kAp2OverAp1Low = 1.0, kAp2OverAp1High = 1.4;
+
+struct Peak {
+  double u_max = 0, t_max = 0, max_lateral = 0;
+};
+
+/// Runs the demonstration case with `loads` to t = 1 s and reads coupling.csv.
+Peak run_demo(const std::string& loads) {
+  const fs::path dir =
+      fs::path(TUMBLE_TEST_TMP) / ("ten_cate_e4_" + loads + "_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string src = std::string(TUMBLE_SOURCE_DIR) + "/cases/ten_cate_e4/";
+  std::string text = slurp(src + "case_demo.toml");
+  text = replace_once(text, "t_end = 1.4 ", "t_end = 1.0 ");
+  text = replace_once(text, "frame_interval = 0.1 ", "frame_interval = 0.0 ");
+  text = replace_once(text, "checkpoint_interval = 0.5 ", "checkpoint_interval = 0.0 ");
+  text = replace_once(text, "loads = \"lebedev\"", "loads = \"" + loads + "\"");
+  text = replace_once(text, "file = \"sphere.csv\"", "file = \"" + src + "sphere.csv\"");
+  std::ofstream(dir / "case.toml") << text;
+  const tumble::test::CliResult r =
+      tumble::test::run_tumble("run case.toml -o out --quiet", dir.string(), (dir / "cap").string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  Peak p;
+  std::istringstream in(slurp((dir / "out/coupling.csv").string()));
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<double> f;
+    std::stringstream s(line);
+    for (std::string x; std::getline(s, x, ',');) f.push_back(std::stod(x));
+    if (f.size() != 18) continue;
+    if (-f[8] > p.u_max) p = {-f[8], f[0], p.max_lateral};
+    p.max_lateral = std::max(p.max_lateral, std::hypot(f[3] - 0.05, f[4] - 0.05));
+  }
+  fs::remove_all(dir);
+  return p;
+}
+
+TEST(TenCateE4, PeakVelocityInTheMeshSeriesBandAndAp1Ap2Agree) {
+  // The two runs are independent processes: run them side by side.
+  Peak a, b;
+  std::thread ap2([&b] { b = run_demo("staircase"); });
+  a = run_demo("lebedev");
+  ap2.join();
+  std::printf("32x32x48: u_max AP1 %.5f m/s (%.4f of Table II) at t = %.3f s, AP2 %.5f m/s "
+              "(%.4f) at t = %.3f s; AP2 / AP1 = %.4f; lateral drift %.2e / %.2e m\n",
+              a.u_max, a.u_max / kTableII, a.t_max, b.u_max, b.u_max / kTableII, b.t_max,
+              b.u_max / a.u_max, a.max_lateral, b.max_lateral);
+  EXPECT_GT(a.u_max, kAp1Low * kTableII);
+  EXPECT_LT(a.u_max, kAp1High * kTableII);
+  EXPECT_GT(b.u_max / a.u_max, kAp2OverAp1Low);
+  EXPECT_LT(b.u_max / a.u_max, kAp2OverAp1High);
+  // The set-up is symmetric about the box axis. AP1's tie-break of points on element faces is
+  // not mirror-symmetric (docs/coupling.md): its sideways bias, integrated over the second of
+  // settling, moved the sphere by 2.1e-4 m (2.8 % of R); AP2 stays on the axis (1e-10 m). A
+  // lateral instability of the coupling would move it by a radius.
+  EXPECT_LT(a.max_lateral, 0.05 * 0.0075);
+  EXPECT_LT(b.max_lateral, 1e-3 * 0.0075);
+}
+
+}  // namespace
