@@ -31,3 +31,14 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 # Debian's python3 has matplotlib and numpy (scripts/install-deps.sh); another python3 first
 # on PATH may not.
 add_test(NAME tools_plot_tools COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/test_plot_tools.py)
+
+# Every shipped case file stays valid as the options evolve: `tumble check` (parse, validate,
+# build the mesh levels, read and check the particles; writes nothing) exits 0. About 30 s in
+# all, most of it the seed-resolution meshes.
+file(GLOB tumble_shipped_cases CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*/*.toml)
+foreach(case ${tumble_shipped_cases})
+  file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/cases ${case})
+  string(REGEX REPLACE "\\.toml$" "" name ${rel})
+  string(REPLACE "/" "_" name ${name})
+  add_test(NAME cases_check_${name} COMMAND tumble check ${case})
+endforeach()

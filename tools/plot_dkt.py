@@ -21,6 +21,12 @@ of the time span in which the sphere is more than 2 d above the floor ([mesh] lo
 floor slows a sphere down from a few diameters on); the change over that window is printed as a
 check that it is terminal. rho_f, mu: [fluid]; g: |[dem] gravity|; rho_p: [[dem.materials]]
 density (the first, or --particle-density).
+The box walls slow the sphere down: each correlation's U_t is also given times the wall factor
+of Di Felice (1996), f = ((1 - lam) / (1 - 0.33 lam))^alpha, alpha = (3.3 + 0.085 Re) /
+(1 + 0.1 Re) (a sphere on the axis of a tube, lam = d / D, 0.08 < lam < 0.7, any Re up to about
+200; Re of the unbounded U_t). The box's cross-section is a square of side W, not a tube: the
+two ends of the range are D = W (the inscribed tube: the stronger correction) and D = 2 W /
+sqrt(pi) (the tube of equal area). W = the narrower horizontal side of the [mesh] box.
 
 Reference data: shared/reference/dkt.md (set-up, Galileo number 79.7, isolated sphere about
 5.0-5.1 cm/s) and drag.md (the correlations, coded in CORRELATIONS).
@@ -81,6 +87,27 @@ def terminal_reynolds(cd, ar):
         if hi - lo < 1e-15:
             break
     return math.exp(0.5 * (lo + hi))
+
+
+def wall_factor(lam, re):
+    """U_t(tube) / U_t(unbounded) of a sphere on a tube's axis, lam = d / D (Di Felice 1996,
+    Int. J. Multiphase Flow 22, 527-533). Re -> 0 gives the creeping-flow exponent 3.3, which
+    matches Haberman & Sayre's exact factor to about 1 % for lam <= 0.2; Re -> inf gives 0.85."""
+    if not 0.0 <= lam < 1.0:
+        raise ToolError(f"wall factor: d / D = {lam:g} is not in [0, 1)")
+    alpha = (3.3 + 0.085 * re) / (1.0 + 0.1 * re)
+    return ((1.0 - lam) / (1.0 - 0.33 * lam)) ** alpha
+
+
+def box_blockage(case, run_dir, d):
+    """(d / W, d / (2 W / sqrt(pi))) of the [mesh] box's narrower horizontal side W; None if the
+    case names no box."""
+    lower = get(case, "mesh.lower", run_dir, "the wall factor", required=False)
+    upper = get(case, "mesh.upper", run_dir, "the wall factor", required=False)
+    if lower is None or upper is None:
+        return None
+    w = min(upper[0] - lower[0], upper[1] - lower[1])
+    return d / w, d / (2.0 * w / math.sqrt(math.pi))
 
 
 def correlation_table(rho_f, rho_p, mu, g, d):
@@ -191,6 +218,7 @@ def analyse_single(run_dir, particle_density=None):
     if free.sum() < 2:
         raise ToolError(f"{run_dir}: fewer than 2 samples more than {TERMINAL_FLOOR_GAP:g} d "
                         "above the floor")
+    blockage = box_blockage(case, run_dir, d)
     tf = t[free]
     t_a = tf[-1] - TERMINAL_FRACTION * (tf[-1] - tf[0])
     window = free & (t >= t_a)
@@ -199,7 +227,15 @@ def analyse_single(run_dir, particle_density=None):
             "window": (float(t_a), float(tf[-1])), "u_terminal": float(uw.mean()),
             "drift": float((uw[-1] - uw[0]) / uw.mean()),
             "table": correlation_table(rho_f, particle_density, mu, g, d),
-            "ga": math.sqrt(rho_f * (particle_density - rho_f) * g * d ** 3) / mu}
+            "ga": math.sqrt(rho_f * (particle_density - rho_f) * g * d ** 3) / mu,
+            "blockage": blockage}
+
+
+def wall_range(s, re, ut):
+    """(U_t f(d/W), U_t f(d/D_A)): the wall-corrected terminal velocity's range, or None."""
+    if s["blockage"] is None:
+        return None
+    return tuple(ut * wall_factor(lam, re) for lam in s["blockage"])
 
 
 def report_single(s):
@@ -209,11 +245,20 @@ def report_single(s):
           f"{100 * s['drift']:+.2f} %")
     if abs(s["drift"]) > 0.01:
         common.warn("the velocity still changes by more than 1 % over the window: not terminal")
-    print("| correlation | Re | C_D | U_t [m/s] | run / U_t - 1 [%] | Re in range |\n"
-          "|---|---|---|---|---|---|")
+    if s["blockage"] is None:
+        common.warn(f"{s['dir']}: no [mesh] lower/upper: no wall correction")
+    else:
+        print(f"wall factor (Di Felice 1996) for d / D = {s['blockage'][0]:.4g} (D = W, the "
+              f"inscribed tube) .. {s['blockage'][1]:.4g} (D = 2 W / sqrt(pi), equal area)")
+    print("| correlation | Re | C_D | U_t [m/s] | run / U_t - 1 [%] | U_t x wall factor [m/s] "
+          "| run / (U_t x wall factor) - 1 [%] | Re in range |\n|---|---|---|---|---|---|---|---|")
     for name, re, cd, ut, ok in s["table"]:
+        wr = wall_range(s, re, ut)
+        walls = ("- | -" if wr is None else
+                 f"{wr[0]:.5g} .. {wr[1]:.5g} | {100 * (s['u_terminal'] / wr[1] - 1):+.2f} .. "
+                 f"{100 * (s['u_terminal'] / wr[0] - 1):+.2f}")
         print(f"| {name} | {re:.4g} | {cd:.4g} | {ut:.5g} | "
-              f"{100 * (s['u_terminal'] / ut - 1):+.2f} | {'yes' if ok else 'no'} |")
+              f"{100 * (s['u_terminal'] / ut - 1):+.2f} | {walls} | {'yes' if ok else 'no'} |")
 
 
 def plot_single(s, output):
@@ -225,6 +270,10 @@ def plot_single(s, output):
     for n, (name, re, cd, ut, ok) in enumerate(s["table"]):
         ax.axhline(ut, color=f"C{n}", linestyle="--", linewidth=1.0,
                    label=f"{name}: {ut:.4g} m/s (Re {re:.3g})")
+        wr = wall_range(s, re, ut)
+        if wr is not None and name == "Clift-Grace-Weber":
+            ax.axhspan(wr[0], wr[1], color=f"C{n}", alpha=0.25,
+                       label=f"{name} x wall factor (Di Felice): {wr[0]:.4g}-{wr[1]:.4g} m/s")
     ax.set_xlabel("time [s]")
     ax.set_ylabel("settling velocity -v_z [m/s]")
     ax.grid(True, alpha=0.3)

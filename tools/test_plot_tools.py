@@ -318,6 +318,24 @@ class DktTest(unittest.TestCase):
         re = pdk.terminal_reynolds(pdk.CORRELATIONS["Schiller-Naumann"][0], 1e-6)
         self.assertAlmostEqual(re / (1e-6 / 18), 1.0, delta=1e-4)
 
+    def test_wall_factor(self):
+        # Creeping-flow limit against the exact factor of Haberman & Sayre (1958) for a sphere on
+        # a tube's axis (Happel & Brenner, Low Reynolds number hydrodynamics, eq. 7-4.39):
+        # Di Felice's fit reproduces it to 0.8 % up to lam = 0.2 (0.34 % at lam = 0.05).
+        def haberman_sayre(lam):
+            return ((1 - 2.105 * lam + 2.0865 * lam ** 3 - 1.7068 * lam ** 5
+                     + 0.72603 * lam ** 6) / (1 - 0.75857 * lam ** 5))
+        for lam in (0.05, 0.1, 0.15, 0.2):
+            self.assertAlmostEqual(pdk.wall_factor(lam, 0.0) / haberman_sayre(lam), 1.0,
+                                   delta=0.008, msg=lam)
+        # By hand, the DKT box (d / W = 1/6) at Re = 84.59: alpha = (3.3 + 7.190) / 9.459 =
+        # 1.10901, (5/6) / (1 - 0.055) = 0.881834, ln 0.881834 = -0.125749, so the factor is
+        # exp(-0.139457) = 0.86983.
+        self.assertAlmostEqual(pdk.wall_factor(1.0 / 6.0, 84.59), 0.86983, delta=2e-5)
+        self.assertEqual(pdk.wall_factor(0.0, 30.0), 1.0)  # no walls
+        with self.assertRaises(pdk.ToolError):
+            pdk.wall_factor(1.0, 10.0)
+
     def test_single_terminal_window(self):
         # u = U (1 - exp(-t/tau)) until the sphere is 2 d above the floor (t_f), then it stops
         # within 10 ms; the window is the last quarter of [0, t_f].
@@ -345,6 +363,10 @@ class DktTest(unittest.TestCase):
         status, out, err = run_main(pdk, ["--single", run, "-o", png])
         self.assertEqual(status, 0, err)
         self.assertIn("| Schiller-Naumann | 84.76 |", out)
+        # 1 cm box: d / W = 1/6 and d / (2 W / sqrt(pi)) = 0.14771.
+        self.assertAlmostEqual(s["blockage"][0], 1.0 / 6.0, delta=1e-12)
+        self.assertAlmostEqual(s["blockage"][1], math.sqrt(math.pi) / 12.0, delta=1e-12)
+        self.assertIn("0.1667 (D = W, the inscribed tube) .. 0.1477", out)
         self.assertTrue(is_png(png))
 
 
