@@ -32,8 +32,10 @@
 
 #include "fluid/inflow_profiles.hpp"
 #include "fluid/wall_forces.hpp"
+#include "fluid/velocity_change.hpp"
 #include "mesh/dfg_channel_generator.hpp"
 
+namespace fem = tumble::fem;
 namespace fl = tumble::fluid;
 namespace mesh = tumble::mesh;
 namespace la = tumble::linalg;
@@ -102,10 +104,6 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-const char* stab_name(Stab s) {
-  return s == Stab::none ? "none" : (s == Stab::upwind ? "upwind" : "sd");
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -138,13 +136,13 @@ int main(int argc, char** argv) {
               "%d threads; scheme %s, dt %g, stabilisation %s, tol %g, nonlinear tol %g; "
               "set-up %.1f s\n",
               o.level, m.num_elements(), m.num_faces(), 3 * m.num_faces() + m.num_elements(),
-              omp_get_max_threads(), fl::to_string(o.scheme), o.dt, stab_name(o.stab), o.tol,
+              omp_get_max_threads(), fl::to_string(o.scheme), o.dt, fem::to_string(o.stab), o.tol,
               o.nl_tol, setup_s);
   std::printf("%s", ns.describe().c_str());
   std::fflush(stdout);
 
   const double scale = 2.0 / (kU * kU * kD * kH);  // rho = 1
-  std::array<la::Vector, 3> prev = ns.velocity();
+  fl::VelocityChange velocity_change(ns.velocity());
   const auto t_loop = Clock::now();
   double change = 1.0;
   int steps = 0, failed_steps = 0, failed_in_row = 0;
@@ -157,17 +155,7 @@ int main(int argc, char** argv) {
     nl_its += rep.nonlinear_iterations();
     mg_its += rep.momentum_iterations();
     p_its += rep.pressure_iterations();
-    double num = 0.0, den = 0.0;
-    for (int c = 0; c < 3; ++c) {
-      const la::Vector& u = ns.velocity()[c];
-      for (std::size_t i = 0; i < u.size(); ++i) {
-        const double d = u[i] - prev[c][i];
-        num += d * d;
-        den += u[i] * u[i];
-      }
-      prev[c] = u;
-    }
-    change = den > 0.0 ? std::sqrt(num / den) : 0.0;
+    change = velocity_change.update(ns.velocity());
     // A failed step (nonlinear iteration or a linear solve not converged) may leave u nearly
     // unchanged: it never counts as steady, and five failed steps in a row end the run.
     if (!std::isfinite(change) || failed_in_row >= 5) break;
@@ -192,8 +180,8 @@ int main(int argc, char** argv) {
               "nl_its=%ld mg_its=%ld p_its=%ld cD=%.6f cL=%.6f dp=%.6f cD_surf=%.6f "
               "cL_surf=%.6f\n",
               o.level, m.num_elements(), m.num_faces(), omp_get_max_threads(),
-              fl::to_string(o.scheme), o.dt, stab_name(o.stab), o.tol, converged ? 1 : 0, steps,
-              failed_steps, change, setup_s, loop_s, nl_its, mg_its, p_its, scale * f.volume.x,
+              fl::to_string(o.scheme), o.dt, fem::to_string(o.stab), o.tol, converged ? 1 : 0,
+              steps, failed_steps, change, setup_s, loop_s, nl_its, mg_its, p_its, scale * f.volume.x,
               scale * f.volume.y, p[0] - p[1], scale * f.surface.x, scale * f.surface.y);
   return converged ? 0 : 1;
 }

@@ -47,10 +47,12 @@
 #include "coupling/velocity_constraints.hpp"
 #include "fluid/inflow_profiles.hpp"
 #include "fluid/navier_stokes.hpp"
+#include "fluid/velocity_change.hpp"
 #include "mesh/box_generator.hpp"
 #include "mesh/mesh_hierarchy.hpp"
 
 namespace tc = tumble::coupling;
+namespace fem = tumble::fem;
 namespace fl = tumble::fluid;
 namespace la = tumble::linalg;
 namespace tmesh = tumble::mesh;
@@ -132,10 +134,6 @@ double clift_grace_weber(double re) {
                     : 24.0 / re * (1.0 + 0.1935 * std::pow(re, 0.6305));
 }
 
-const char* stab_name(Stab s) {
-  return s == Stab::none ? "none" : (s == Stab::upwind ? "upwind" : "sd");
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -200,7 +198,7 @@ int main(int argc, char** argv) {
               "Clift-Grace-Weber %.4f; set-up %.1f s\n",
               o.re, o.dh, hi.x, hi.y, hi.z, nx, ny, ny, nl, fine.num_elements(), side.c_str(),
               o.shift, o.blend_outside ? "blend" : "free", 100 * area / (o.width * o.width),
-              fl::to_string(o.scheme), o.dt, stab_name(o.stab), omp_get_max_threads(), cd_sn,
+              fl::to_string(o.scheme), o.dt, fem::to_string(o.stab), omp_get_max_threads(), cd_sn,
               cd_cgw, seconds());
   std::fflush(stdout);
 
@@ -220,7 +218,7 @@ int main(int argc, char** argv) {
     cd2 = ap2[0].force.x / q;
     cdr = -rho * rx / q;
   };
-  std::array<la::Vector, 3> prev = ns.velocity();
+  fl::VelocityChange velocity_change(ns.velocity());
   int steps = 0, failed = 0;
   bool steady = false;
   const double t_loop = seconds();
@@ -235,16 +233,7 @@ int main(int argc, char** argv) {
     const fl::StepReport rep = ns.step(o.dt);
     ++steps;
     if (!rep.ok()) ++failed;
-    double num = 0, den = 0;
-    for (std::size_t c = 0; c < 3; ++c) {
-      const la::Vector& u = ns.velocity()[c];
-      for (std::size_t i = 0; i < u.size(); ++i) {
-        num += (u[i] - prev[c][i]) * (u[i] - prev[c][i]);
-        den += u[i] * u[i];
-      }
-      prev[c] = u;
-    }
-    change = den > 0 ? std::sqrt(num / den) : 0.0;
+    change = velocity_change.update(ns.velocity());
     if (!std::isfinite(change)) break;
     steady = rep.ok() && change < o.tol && ns.time() > o.ramp;
     if (steps % o.every == 0 || steady) {
@@ -281,7 +270,7 @@ int main(int argc, char** argv) {
               "dt=%g outside=%s elements=%d threads=%d steps=%d steady=%d failed=%d change=%.2e "
               "t=%g cd_ap1=%.5f cd_ap2=%.5f cd_reaction=%.5f cd_sn=%.5f cd_cgw=%.5f "
               "lateral_ap1=%.2e lateral_ap2=%.2e req_r=%.4f wall_s=%.1f\n",
-              o.re, o.dh, o.width, o.up, o.down, side.c_str(), o.shift, stab_name(o.stab),
+              o.re, o.dh, o.width, o.up, o.down, side.c_str(), o.shift, fem::to_string(o.stab),
               fl::to_string(o.scheme), o.dt, o.blend_outside ? "blend" : "free",
               fine.num_elements(), omp_get_max_threads(), steps, steady ? 1 : 0, failed, change,
               ns.time(), cd1, cd2, cdr, cd_sn, cd_cgw,

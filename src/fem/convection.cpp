@@ -188,4 +188,13 @@ void assemble_burgers_matrix(const LevelStructure& s, const std::array<const Vec
   assemble_operator(s, u, opt, w, a);
 }
 
+const char* to_string(ConvectionOptions::Stabilisation s) {
+  switch (s) {
+    case ConvectionOptions::Stabilisation::none: return "none";
+    case ConvectionOptions::Stabilisation::streamline_diffusion: return "streamline_diffusion";
+    case ConvectionOptions::Stabilisation::upwind: return "upwind";
+  }
+  return "unknown";
+}
+
 }  // namespace tumble::fem

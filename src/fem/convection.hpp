@@ -95,6 +95,9 @@ struct ConvectionOptions {
   std::vector<Index> flux_parts;
 };
 
+/// "none", "streamline_diffusion" or "upwind" (the case file's [fluid.stabilisation] kind).
+const char* to_string(ConvectionOptions::Stabilisation s);
+
 /// K(u) (with the stabilisation of opt) into k (pattern s.face_face, reused if k has it).
 /// u[c] has size num_faces. core::Error on wrong sizes or negative delta*/viscosity.
 void assemble_convection(const LevelStructure& s, const std::array<const linalg::Vector*, 3>& u,

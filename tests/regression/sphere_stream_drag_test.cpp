@@ -32,6 +32,7 @@
 #include "coupling/velocity_constraints.hpp"
 #include "fluid/inflow_profiles.hpp"
 #include "fluid/navier_stokes.hpp"
+#include "fluid/velocity_change.hpp"
 #include "mesh/box_generator.hpp"
 #include "mesh/mesh_hierarchy.hpp"
 
@@ -109,7 +110,7 @@ SteadyDrag run_fixed_sphere() {
   copt.fluid_viscosity = s.viscosity;
 
   SteadyDrag r;
-  std::array<linalg::Vector, 3> prev = ns.velocity();
+  fluid::VelocityChange velocity_change(ns.velocity());
   while (r.steps < kMaxSteps && !r.steady) {
     for (int l = 0; l < nl; ++l) {
       const auto li = static_cast<std::size_t>(l);
@@ -121,16 +122,7 @@ SteadyDrag run_fixed_sphere() {
     const fluid::StepReport rep = ns.step(kDt);
     ++r.steps;
     r.all_ok = r.all_ok && rep.ok();
-    double num = 0, den = 0;
-    for (std::size_t c = 0; c < 3; ++c) {
-      const linalg::Vector& u = ns.velocity()[c];
-      for (std::size_t i = 0; i < u.size(); ++i) {
-        num += (u[i] - prev[c][i]) * (u[i] - prev[c][i]);
-        den += u[i] * u[i];
-      }
-      prev[c] = u;
-    }
-    r.steady = ns.time() > kRamp && std::sqrt(num / den) < kSteadyTol;
+    r.steady = ns.time() > kRamp && velocity_change.update(ns.velocity()) < kSteadyTol;
   }
 
   const coupling::FluidFieldView view{&fine, &ns.velocity(), &ns.kinematic_pressure(), kRho,

@@ -25,6 +25,7 @@
 
 #include "fluid/inflow_profiles.hpp"
 #include "fluid/wall_forces.hpp"
+#include "fluid/velocity_change.hpp"
 #include "linalg/vector_ops.hpp"
 #include "mesh/dfg_channel_generator.hpp"
 
@@ -63,22 +64,13 @@ Outcome run_level0(Opt::Stabilisation kind, double delta_star) {
                   {out, fl::VelocityBoundary::Kind::outflow, {}}};
   fl::NavierStokes ns(h, s);
   Outcome o;
-  std::array<la::Vector, 3> prev = ns.velocity();
+  fl::VelocityChange velocity_change(ns.velocity());
   while (ns.time() < 40.0 && !o.steady) {
     const fl::StepReport rep = ns.step(0.25);
     ++o.steps;
     EXPECT_TRUE(rep.ok()) << "step " << o.steps;
     if (!rep.ok()) break;
-    double num = 0.0, den = 0.0;
-    for (int c = 0; c < 3; ++c) {
-      const la::Vector& u = ns.velocity()[c];
-      for (std::size_t i = 0; i < u.size(); ++i) {
-        num += (u[i] - prev[c][i]) * (u[i] - prev[c][i]);
-        den += u[i] * u[i];
-      }
-      prev[c] = u;
-    }
-    o.steady = ns.time() > 1.0 && std::sqrt(num / den) < 1e-4;
+    o.steady = ns.time() > 1.0 && velocity_change.update(ns.velocity()) < 1e-4;
   }
   o.c_d = 2.0 / (kU * kU * kD * kH) * fl::volume_force(ns, m.boundary_id("cylinder")).x;
   o.min_outflow_un = 1e30;

@@ -28,6 +28,7 @@
 
 #include "fluid/inflow_profiles.hpp"
 #include "fluid/wall_forces.hpp"
+#include "fluid/velocity_change.hpp"
 #include "mesh/dfg_channel_generator.hpp"
 
 namespace fl = tumble::fluid;
@@ -52,23 +53,14 @@ TEST(Dfg3d1z, CoarseLevelWithinTheSeriesInterval) {
   fl::NavierStokes ns(h, s);
   const fl::PressureProbes probes(m, {{0.45, 0.20, 0.205}, {0.55, 0.20, 0.205}});
 
-  std::array<la::Vector, 3> prev = ns.velocity();
+  fl::VelocityChange velocity_change(ns.velocity());
   double change = 1.0;
   int steps = 0;
   while (steps < 200 && change >= 1e-4) {
     const fl::StepReport rep = ns.step(0.25);
     ++steps;
     ASSERT_TRUE(rep.ok()) << "step " << steps;
-    double num = 0.0, den = 0.0;
-    for (int c = 0; c < 3; ++c) {
-      for (std::size_t i = 0; i < prev[c].size(); ++i) {
-        const double d = ns.velocity()[c][i] - prev[c][i];
-        num += d * d;
-        den += ns.velocity()[c][i] * ns.velocity()[c][i];
-      }
-      prev[c] = ns.velocity()[c];
-    }
-    change = std::sqrt(num / den);
+    change = velocity_change.update(ns.velocity());
   }
   ASSERT_LT(change, 1e-4) << "no steady state after " << steps << " steps";
 

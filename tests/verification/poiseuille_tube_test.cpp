@@ -37,6 +37,7 @@
 #include "fem/interpolation.hpp"
 #include "fluid/inflow_profiles.hpp"
 #include "fluid/wall_forces.hpp"
+#include "fluid/velocity_change.hpp"
 #include "linalg/vector_ops.hpp"
 #include "mesh/tube_generator.hpp"
 
@@ -88,20 +89,11 @@ Result solve(int refinements, double mu, bool convection) {
   const double dt = 0.008 * kR * kR * kRho / mu;  // see the header comment
   Result r;
   r.faces = m.num_faces();
-  std::array<la::Vector, 3> prev = ns.velocity();
+  fl::VelocityChange velocity_change(ns.velocity());
   for (r.steps = 1; r.steps <= 400; ++r.steps) {
     const fl::StepReport rep = ns.step(dt);
     EXPECT_TRUE(rep.ok()) << "step " << r.steps;
-    double num = 0.0, den = 0.0;
-    for (int c = 0; c < 3; ++c) {
-      for (std::size_t i = 0; i < prev[c].size(); ++i) {
-        const double d = ns.velocity()[c][i] - prev[c][i];
-        num += d * d;
-        den += ns.velocity()[c][i] * ns.velocity()[c][i];
-      }
-      prev[c] = ns.velocity()[c];
-    }
-    r.change = std::sqrt(num / den);
+    r.change = velocity_change.update(ns.velocity());
     if (r.change < 1e-9) break;
   }
   // Velocity error against the exact profile, relative to ||u||_L2 = u_max sqrt(pi R^2 L / 3).
