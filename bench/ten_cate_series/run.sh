@@ -4,16 +4,19 @@
 # run per mesh, then plot and table by tools/plot_ten_cate.py (u_max against Table II).
 #
 #   bash bench/ten_cate_series/run.sh BUILD_DIR OUT_DIR [options]
-#     --meshes "32 40 60 80"  elements across the box (default): 32 x 32 x 48 (d/h 4.6, from
-#                             [4, 4, 6] refined 3 times), 40 x 40 x 64 (d/h 6, [10, 10, 16] x 2),
-#                             60 x 60 x 96 (d/h 9, [15, 15, 24] x 2), 80 x 80 x 128 (d/h 12,
-#                             the seed's; [10, 10, 16] x 3)
+#     --meshes "32 40 64 80"  elements across the box (default): 32 x 32 x 48 (d/h 4.6, from
+#                             [4, 4, 6] refined 3 times), 40 x 40 x 64 (d/h 6, [5, 5, 8] x 3),
+#                             64 x 64 x 96 (h 1.5625 x 1.5625 x 1.667 mm, d/h 9.4 with h the
+#                             cube root of the element volume; [8, 8, 12] x 3), 80 x 80 x 128
+#                             (d/h 12, the seed's; [10, 10, 16] x 3). Four levels each: a coarse
+#                             level of a few hundred elements keeps the direct coarse solve cheap
+#                             (docs/performance.md; 60 x 60 x 96 would need a 5,400-element one)
 #     --loads L               lebedev (AP1) | staircase (AP2) (default staircase)
 #     --dt DT                 fluid step [s] on every mesh (default 0.005, the seed case's)
 #     --t-end T               end time [s] (default 1.25: past the impact at ~1.1-1.2 s)
 #     --threads N             OpenMP threads per run (default 2)
 #
-# Wall time on the 2-core VM, 2 threads: roughly 4 / 10 / 25 / 50 minutes for the four meshes.
+# Wall time on the 2-core VM, 2 threads: roughly 4 / 8 / 25 / 45 minutes for the four meshes.
 # Results: OUT_DIR/<loads>_<n>/ (tumble output), OUT_DIR/<loads>_<n>.log, OUT_DIR/series.png
 # and OUT_DIR/series.md.
 set -euo pipefail
@@ -24,7 +27,7 @@ build_dir=$(cd "$1" && pwd)
 mkdir -p "$2"
 out=$(cd "$2" && pwd)
 shift 2
-meshes="32 40 60 80"
+meshes="32 40 64 80"
 loads=staircase
 dt=0.005
 t_end=1.25
@@ -49,10 +52,10 @@ dirs=()
 for n in $meshes; do
   case "$n" in
     32) cells="[4, 4, 6]"; ref=3 ;;
-    40) cells="[10, 10, 16]"; ref=2 ;;
-    60) cells="[15, 15, 24]"; ref=2 ;;
+    40) cells="[5, 5, 8]"; ref=3 ;;
+    64) cells="[8, 8, 12]"; ref=3 ;;
     80) cells="[10, 10, 16]"; ref=3 ;;
-    *) echo "run.sh: no mesh with $n elements across (32, 40, 60 or 80)" >&2; exit 1 ;;
+    *) echo "run.sh: no mesh with $n elements across (32, 40, 64 or 80)" >&2; exit 1 ;;
   esac
   name="${loads}_${n}"
   toml="$out/$name.toml"
