@@ -13,7 +13,10 @@ shared/reference/ten_cate/{E1,E4}_{vz,hd}_*.csv (t_s, vz_m_per_s | gap_over_d; -
 
 Per run it prints u_max (largest sample refined by the vertex of the parabola through it and
 its neighbours: moves it by at most a quarter of the sample-to-sample jitter), its time, the
-deviation from Table II in %, and the impact time: the first time gap/d < 0.1 (--impact-gap),
+deviation from Table II in %, the same for the largest mean of two consecutive samples (the
+staggered coupling can alternate from one fluid step to the next by about 1 % at density ratio
+1.15; the plain u_max follows the upper envelope of that numerical mode, the two-step mean
+removes a period-2 mode exactly), and the impact time: the first time gap/d < 0.1 (--impact-gap),
 interpolated linearly. Why 0.1: at the seed resolution h = d/12 = 0.083 d a thinner film is
 about one element or less, so the rest of the approach is set by the DEM contact, not resolved
 flow; and lubrication slows the experimental spheres so much that the digitisations end at
@@ -197,6 +200,14 @@ def peak(t, u):
     return float(u[i]), float(t[i])
 
 
+def two_step_mean_peak(u):
+    """Largest mean of two consecutive samples: u_max without the staggered coupling's
+    alternation from one fluid step to the next (a mode of period 2 dt, not part of the
+    settling curve; the plain u_max picks its upper envelope)."""
+    u = np.asarray(u, float)
+    return float(np.max(0.5 * (u[1:] + u[:-1]))) if len(u) > 1 else float(u[0])
+
+
 def first_crossing(t, y, level):
     """First time y < level, linearly interpolated between samples; None if never."""
     below = np.nonzero(np.asarray(y) < level)[0]
@@ -274,6 +285,7 @@ def analyse_run(run_dir, impact_gap):
             "dt": get(case, "fluid.time.dt", run_dir, "the label", required=False),
             "h": None if h is None else float(np.prod(h)) ** (1.0 / 3.0),
             "t": t, "u": u, "gap_d": gap_d, "u_max": u_max, "t_max": t_max,
+            "u_max_2": two_step_mean_peak(u),
             "t_impact": first_crossing(t, gap_d, impact_gap)}
 
 
@@ -319,9 +331,11 @@ def report(runs, series, case_name, impact_gap, refs, markdown):
     print(f"ten Cate {case_name}: Table II u_max = {ref['u_max']} m/s, impact at about "
           f"{ref['t_impact']} s")
     print_table(("run", "h [mm]", "u_max [m/s]", "t(u_max) [s]", "vs Table II [%]",
+                 "u_max of 2-step means [m/s]", "vs Table II [%]",
                  f"impact (gap/d < {impact_gap:g})"),
                 [(r["label"], f"{r['h'] * 1e3:.4g}" if r["h"] else "-", f"{r['u_max']:.5g}",
-                  f"{r['t_max']:.4g}", dev(r["u_max"]), fmt_time(r["t_impact"])) for r in runs],
+                  f"{r['t_max']:.4g}", dev(r["u_max"]), f"{r['u_max_2']:.5g}",
+                  dev(r["u_max_2"]), fmt_time(r["t_impact"])) for r in runs],
                 markdown)
     print_table(("digitisation", f"impact (gap/d < {impact_gap:g})", "last point gap/d"),
                 [(n, fmt_time(first_crossing(t, y, impact_gap)), f"{y[-1]:g} at {t[-1]:g} s")

@@ -161,6 +161,17 @@ class TenCateTest(unittest.TestCase):
         self.assertAlmostEqual(u_max, 2.0, delta=1e-12)
         self.assertAlmostEqual(t_max, 0.1234, delta=1e-12)
 
+    def test_two_step_mean_peak(self):
+        # A smooth plateau 0.0350 plus an alternation +-0.0005 (a period-2 mode): the plain peak
+        # is the upper envelope 0.0355, the mean of two consecutive samples removes the mode
+        # exactly (each pair holds one + and one -), leaving the plateau.
+        u = 0.0350 + 0.0005 * (-1.0) ** np.arange(200)
+        self.assertAlmostEqual(ptc.peak(np.arange(200) * 0.01, u)[0], 0.0355, delta=1e-12)
+        self.assertAlmostEqual(ptc.two_step_mean_peak(u), 0.0350, delta=1e-12)
+        # A straight rise to 1 at the last sample: the last pair's mean, 1 - slope/2.
+        self.assertAlmostEqual(ptc.two_step_mean_peak(np.linspace(0.0, 1.0, 11)), 0.95,
+                               delta=1e-12)
+
     def test_richardson_closed_form(self):
         # u_h = u* + C h^p, ratio r = 1.7: the formulas of the docstring recover p and u*.
         u_star, c, p = 0.0355, -2.0, 1.5
