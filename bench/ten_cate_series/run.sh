@@ -16,7 +16,8 @@
 #     --t-end T               end time [s] (default 1.25: past the impact at ~1.1-1.2 s)
 #     --threads N             OpenMP threads per run (default 2)
 #
-# Wall time on the 2-core VM, 2 threads: roughly 4 / 8 / 25 / 45 minutes for the four meshes.
+# Wall time on the 2-core VM, 2 threads: 32 x 32 x 48 in 2.7 min (0.65 s per step), roughly
+# 6 / 25 / 45 minutes for the other three.
 # Results: OUT_DIR/<loads>_<n>/ (tumble output), OUT_DIR/<loads>_<n>.log, OUT_DIR/series.png
 # and OUT_DIR/series.md.
 set -euo pipefail
@@ -72,7 +73,7 @@ for n in $meshes; do
   echo "run.sh: $name: $(date -u +%H:%M:%S) start" >&2
   "$exe" run "$toml" -o "$out/$name" --threads "$threads" -q > "$out/$name.log" 2>&1 || {
     echo "run.sh: $name failed, see $out/$name.log" >&2; exit 1; }
-  echo "run.sh: $name: $(date -u +%H:%M:%S) done: $(grep 'coupled run summary' "$out/$name.log" | cut -c1-120)" >&2
+  echo "run.sh: $name: $(date -u +%H:%M:%S) done: $(head -1 "$out/$name/summary.txt" | cut -c1-160)" >&2
   dirs+=("$out/$name")
 done
 /usr/bin/python3 "$src/tools/plot_ten_cate.py" "${dirs[@]}" --case E4 -o "$out/series.png" --table \
