@@ -17,10 +17,9 @@ double VelocityChange::update(const std::array<linalg::Vector, 3>& u) {
     linalg::Vector& pc = prev_[c];
     if (uc.size() != pc.size())
       throw std::invalid_argument("VelocityChange: the velocity changed its size");
-    const auto n = static_cast<std::ptrdiff_t>(uc.size());
-#pragma omp parallel for reduction(+ : num, den) schedule(static)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      const auto k = static_cast<std::size_t>(i);
+    // Serial on purpose: the sum order (and so the step at which a march counts as steady)
+    // must not depend on the thread count; the loop is negligible next to a time step.
+    for (std::size_t k = 0; k < uc.size(); ++k) {
       const double d = uc[k] - pc[k];
       num += d * d;
       den += uc[k] * uc[k];
