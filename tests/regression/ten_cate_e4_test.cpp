@@ -29,10 +29,13 @@ using tumble::test::slurp;
 constexpr double kTableII = 0.1222;
 
 /// Band of AP1's peak on the 32 x 32 x 48 mesh, relative to Table II. Measured (docs/validation.md,
-/// "ten Cate", E4 table): 32 x 32 x 48 +1.8 %, 40 x 40 x 64 -4.3 %, 80 x 80 x 128 +4.0 %; the
-/// peak moves by several per cent between meshes (the sphere r* of AP1 and the flagged elements
-/// change with d / h), and the seed paper's discrepancy was 8 %. The band [-6 %, +8 %] holds
-/// the whole series with 1.7 % to spare below and 4 % above.
+/// "ten Cate", E4): on this mesh +1.8 % with the test's 10 ms, -1.9 % with 5 ms, -3.0 % with
+/// 2.5 ms (the staggered step's error is first order in dt); over the meshes and steps run, AP1
+/// spans -8.1 % (40 x 40 x 64, 2.5 ms) .. +4.0 % (80 x 80 x 128, 5 ms), the peak moving by
+/// several per cent between meshes (the flagged body and AP1's sphere r* change with d / h); the
+/// seed paper's discrepancy was 8 %. The band [-6 %, +8 %] holds this mesh's step series with
+/// 3 % to spare below and 6 % above, and fails for a change of the method that moves the
+/// measured +1.8 % by more than the scatter of correct variants (steps, meshes) on this mesh.
 constexpr double kAp1Low = 0.94, kAp1High = 1.08;
 /// AP2 / AP1 peak ratio band on this mesh. The two methods' loads differ by the discretisation:
 /// in the steady uniform stream at d / h = 8 AP1 is within 1.2 % of the discrete force on the
