@@ -207,7 +207,7 @@ int main(int argc, char** argv) {
   std::size_t outside = 0;
   const auto loads = [&] {
     const tc::FluidFieldView view{&fine, &ns.velocity(), &ns.kinematic_pressure(), rho,
-                                  s.viscosity};
+                                  s.viscosity, {}};
     tc::lebedev_loads(view, *bins.back(), &flags.back(), sphere, tc::lebedev_302(), ap1,
                       &outside);
     tc::staircase_loads(view, flags.back(), sphere, ap2);

@@ -38,6 +38,9 @@ coupling::CouplingSettings coupling_settings(const config::CouplingParams& c) {
   coupling::CouplingSettings s;
   s.loads = c.loads == config::LoadMethodChoice::lebedev ? coupling::LoadMethod::lebedev
                                                          : coupling::LoadMethod::staircase;
+  s.staircase_traction = c.staircase_traction == config::StaircaseTractionChoice::residual
+                             ? coupling::StaircaseTraction::residual
+                             : coupling::StaircaseTraction::face_mean;
   s.constraints.blend_inside = c.blend_inside;
   s.constraints.blend_outside = c.blend_outside;
   s.bin_edge = c.bin_edge;

@@ -97,8 +97,9 @@ std::string coupling_summary(const config::CaseParams& p) {
   std::string out = fmt::format(
       "  coupling: loads {} ({}), blends (P27) {} (P28) {}, element bins {}, drag {}\n",
       config::to_string(c.loads),
-      lebedev ? "AP1, Lebedev 302 points on a sphere just outside the flagged elements"
-              : "AP2, staircase of element faces",
+      lebedev ? std::string("AP1, Lebedev 302 points on a sphere just outside the flagged elements")
+              : fmt::format("AP2, staircase of element faces, {} traction",
+                            config::to_string(c.staircase_traction)),
       c.blend_inside ? "on" : "off", c.blend_outside ? "on" : "off",
       c.bin_edge > 0 ? fmt::format("{:g} m", c.bin_edge) : std::string("automatic"),
       c.semi_implicit_drag ? "semi-implicit" : "explicit");

@@ -22,8 +22,20 @@ struct EnumNames<LoadMethodChoice> {
       {{"lebedev", LoadMethodChoice::lebedev}, {"staircase", LoadMethodChoice::staircase}}};
 };
 
+enum class StaircaseTractionChoice { face_mean, residual };
+
+template <>
+struct EnumNames<StaircaseTractionChoice> {
+  static constexpr std::array<EnumEntry<StaircaseTractionChoice>, 2> entries{
+      {{"face_mean", StaircaseTractionChoice::face_mean},
+       {"residual", StaircaseTractionChoice::residual}}};
+};
+
 struct CouplingParams {
   LoadMethodChoice loads = LoadMethodChoice::lebedev;  ///< AP1 (lebedev) or AP2 (staircase)
+  /// AP2's face traction: the face mean of the outside element's stress, or the outside
+  /// element's part of the momentum residual (coupling/hydrodynamic_loads.hpp)
+  StaircaseTractionChoice staircase_traction = StaircaseTractionChoice::face_mean;
   bool blend_inside = true;   ///< (P27) area-fraction blend on inside faces next to the fluid
   bool blend_outside = true;  ///< (P28) exp(-Re_p |alpha|) blend on boundary-element faces
   double bin_edge = 0;        ///< element-bin cell edge [m]; 0 = two element sizes per level

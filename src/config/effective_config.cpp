@@ -383,6 +383,7 @@ std::string effective_config_toml(const CaseParams& p) {
   if (p.coupled()) {
     w.header("[coupling]");
     w.kv("loads", name(p.coupling.loads));
+    w.kv("staircase_traction", name(p.coupling.staircase_traction));
     w.kv("blend_inside", boolean(p.coupling.blend_inside));
     w.kv("blend_outside", boolean(p.coupling.blend_outside));
     w.kv("bin_edge", num(p.coupling.bin_edge));

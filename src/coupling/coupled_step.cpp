@@ -124,11 +124,17 @@ void CoupledSystem::compute_loads(CoupledStepReport& rep) {
   view.kinematic_pressure = &fluid_->kinematic_pressure();
   view.density = fluid_->setup().density;
   view.viscosity = fluid_->setup().viscosity;
-  if (settings_.loads == LoadMethod::lebedev)
+  if (settings_.loads == LoadMethod::lebedev) {
     lebedev_loads(view, *bins_.back(), &flags_.back(), spheres_, lebedev_302(), loads_,
                   &rep.points_outside);
-  else
-    staircase_loads(view, flags_.back(), spheres_, loads_);
+  } else {
+    if (settings_.staircase_traction == StaircaseTraction::residual)
+      view.element_residual = [this](std::span<const mesh::Index> elements,
+                                     std::vector<ElementResidualRows>& rows) {
+        fluid_->element_momentum_residual(elements, rows);
+      };
+    staircase_loads(view, flags_.back(), spheres_, loads_, settings_.staircase_traction);
+  }
   timings_.loads += seconds_since(t0);
 }
 

@@ -30,6 +30,8 @@ namespace tumble::coupling {
 
 struct CouplingSettings {
   LoadMethod loads = LoadMethod::lebedev;
+  /// AP2's face traction (hydrodynamic_loads.hpp); residual: from the fluid's element residual
+  StaircaseTraction staircase_traction = StaircaseTraction::face_mean;
   ConstraintOptions constraints;  ///< fluid density/viscosity are taken from the fluid setup
   /// Cell edge of the element bins (0: two element sizes of each level, |T|^(1/3) of the mean
   /// element); a given edge is used on every level where it exceeds two element sizes.

@@ -264,8 +264,13 @@ void lebedev_loads(const FluidFieldView& f, const ElementBins& bins, const Level
 }
 
 void staircase_loads(const FluidFieldView& f, const LevelFlags& flags,
-                     std::span<const RigidSphere> particles, std::vector<ParticleLoad>& loads) {
+                     std::span<const RigidSphere> particles, std::vector<ParticleLoad>& loads,
+                     StaircaseTraction traction) {
   check_view(f, "staircase_loads");
+  const bool residual = traction == StaircaseTraction::residual;
+  if (residual && !f.element_residual)
+    throw core::Error("staircase_loads: the residual traction needs the fluid's element "
+                      "residual (FluidFieldView::element_residual)");
   const mesh::MeshLevel& m = *f.level;
   if (flags.flag.size() != static_cast<std::size_t>(m.num_elements()))
     throw core::Error("staircase_loads: flags sized for another level");
@@ -292,6 +297,30 @@ void staircase_loads(const FluidFieldView& f, const LevelFlags& flags,
     }
   }
 
+  // Residual traction: the outside elements of every staircase face (sorted, unique), and
+  // their residual parts, computed once for all particles.
+  std::vector<Index> outside;
+  std::vector<ElementResidualRows> rows;
+  if (residual) {
+    for (const Index e : elems) {
+      const auto ei = static_cast<std::size_t>(e);
+      const int p = flag_particle(flags.flag[ei]);
+      for (int lf = 0; lf < 6; ++lf) {
+        const auto& fe = m.face_elems[static_cast<std::size_t>(m.elem_faces[ei][lf])];
+        const Index nb = fe[0] == e ? fe[1] : fe[0];
+        if (nb != mesh::kNone && flag_particle(flags.flag[static_cast<std::size_t>(nb)]) != p)
+          outside.push_back(nb);
+      }
+    }
+    std::sort(outside.begin(), outside.end());
+    outside.erase(std::unique(outside.begin(), outside.end()), outside.end());
+    f.element_residual(outside, rows);
+    if (rows.size() != outside.size())
+      throw core::Error("staircase_loads: the element residual returned " +
+                        std::to_string(rows.size()) + " rows for " +
+                        std::to_string(outside.size()) + " elements");
+  }
+
   parallel_over_particles(np, [&](std::size_t i, Scratch& scratch) {
     const Vec3& centre = particles[i].centre;
     Vec3 force, torque;
@@ -312,8 +341,18 @@ void staircase_loads(const FluidFieldView& f, const LevelFlags& flags,
         int lf_nb = 0;  // the face's local index in the outside element
         while (m.elem_faces[static_cast<std::size_t>(nb)][lf_nb] != static_cast<Index>(face))
           ++lf_nb;
-        const double p_nb = face_pressure(f, flags, nb, lf_nb);
-        const Vec3 df = face_stress(f, nb, lf_nb, p_nb, scratch).traction(area);  // t_j |Gamma_j|
+        Vec3 df;  // t_j |Gamma_j|
+        if (residual) {
+          const auto row = static_cast<std::size_t>(
+              std::lower_bound(outside.begin(), outside.end(), nb) - outside.begin());
+          const ElementResidualRows& r = rows[row];
+          df = -f.density * Vec3{r[0][static_cast<std::size_t>(lf_nb)],
+                                 r[1][static_cast<std::size_t>(lf_nb)],
+                                 r[2][static_cast<std::size_t>(lf_nb)]};
+        } else {
+          const double p_nb = face_pressure(f, flags, nb, lf_nb);
+          df = face_stress(f, nb, lf_nb, p_nb, scratch).traction(area);
+        }
         force += df;
         torque += core::cross(m.face_centre[face] - centre, df);
       }

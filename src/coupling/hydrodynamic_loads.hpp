@@ -42,6 +42,15 @@
 ///    particle touches (or overlaps) the wall, and the wall, not the fluid, acts on it (the
 ///    DEM wall contact). A face towards an element flagged for another particle j is part of
 ///    i's surface (the contact region, traction from j's element).
+///    StaircaseTraction::residual replaces the face-mean traction by the traction consistent
+///    with the discrete momentum balance: (dF)_j = -rho r_j^out, r_j^out the outside element's
+///    part of the momentum residual in the row of face j (NavierStokes::
+///    element_momentum_residual: the weak residual on that element tested with the face's
+///    basis function; FluidFieldView::element_residual). Summed over the staircase this is the
+///    volume-integral force of the fluid outside the flagged elements on them, i.e. the
+///    reaction force of the constraints less the inertia of the enclosed (rigidly moving)
+///    fluid: in a steady flow past a fixed body it equals the reaction exactly, where the
+///    face-mean traction is 7-11 % above it (bench/sphere_drag/README.md).
 /// Element mean gradients: on an element whose six faces are planar (quad_twist <= 1e-12) the
 /// identity g_i = S_i / |T| (S_i the outward vector area of local face i) is exact; otherwise
 /// g_i = (1/|T|) int_T grad phi_i dx with the non-parametric Q1~ basis (fem/q1t_element.hpp)
@@ -52,6 +61,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -72,6 +82,12 @@ struct Stress {
   }
 };
 
+/// Element parts of the kinematic momentum residual, as NavierStokes::element_momentum_residual:
+/// rows[k][c][i] for element elements[k], component c, local face i.
+using ElementResidualRows = std::array<std::array<double, 6>, 3>;
+using ElementResidualFn =
+    std::function<void(std::span<const mesh::Index>, std::vector<ElementResidualRows>&)>;
+
 /// The fluid state the loads are computed from (finest level).
 struct FluidFieldView {
   const mesh::MeshLevel* level = nullptr;
@@ -79,7 +95,14 @@ struct FluidFieldView {
   const linalg::Vector* kinematic_pressure = nullptr;       ///< element values p / rho [m^2/s^2]
   double density = 1.0;                                     ///< rho_f [kg/m^3]
   double viscosity = 1.0;                                   ///< mu_f [Pa s]
+  /// Element parts of the momentum residual of the state above (StaircaseTraction::residual);
+  /// may be empty for the other loads.
+  ElementResidualFn element_residual;
 };
+
+/// Traction of AP2's staircase faces (see above): the face mean of the outside element's
+/// stress, or the outside element's part of the momentum residual.
+enum class StaircaseTraction { face_mean, residual };
 
 /// <sigma>_T of element e. Throws core::Error for an incomplete view (null pointers, sizes not
 /// num_faces / num_elements) or a degenerate element.
@@ -106,7 +129,9 @@ void lebedev_loads(const FluidFieldView& f, const ElementBins& bins, const Level
 /// to particles.size(); a particle without flagged elements gets zero. Thread-parallel over
 /// particles, sums in ascending element order: independent of the thread count. Throws
 /// core::Error for inconsistent sizes or a flag naming a particle >= particles.size().
+/// traction = residual needs f.element_residual (core::Error if it is empty).
 void staircase_loads(const FluidFieldView& f, const LevelFlags& flags,
-                     std::span<const RigidSphere> particles, std::vector<ParticleLoad>& loads);
+                     std::span<const RigidSphere> particles, std::vector<ParticleLoad>& loads,
+                     StaircaseTraction traction = StaircaseTraction::face_mean);
 
 }  // namespace tumble::coupling

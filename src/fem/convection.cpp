@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "fem/burgers_element.hpp"
 #include "fem/convection_kernel.hpp"
 #include "fem/q1t_assembly.hpp"
 #include "mesh/hex_map.hpp"
@@ -18,40 +19,7 @@ namespace tumble::fem {
 
 namespace {
 
-using Stab = ConvectionOptions::Stabilisation;
-
-/// Weights of the terms of one assembly: out = mass M (or M_L) + lap L + conv K(u).
-struct Terms {
-  double mass = 0.0;
-  bool lumped = false;
-  double lap = 0.0;
-  double conv = 0.0;
-};
-
-void check_inputs(const LevelStructure& s, const std::array<const Vector*, 3>& u,
-                  const ConvectionOptions& opt) {
-  const auto nf = static_cast<std::size_t>(s.mesh->num_faces());
-  for (int c = 0; c < 3; ++c)
-    if (u[c] == nullptr || u[c]->size() != nf)
-      throw core::Error("fem convection: velocity component " + std::to_string(c) +
-                        " missing or not of size num_faces = " + std::to_string(nf));
-  if (!(opt.delta_star >= 0.0))
-    throw core::Error("fem convection: streamline-diffusion delta* must be >= 0");
-  if (!(opt.viscosity >= 0.0)) throw core::Error("fem convection: viscosity must be >= 0");
-}
-
-/// max_f |u_f| (a max reduction: independent of the thread count).
-double max_face_speed(const std::array<const Vector*, 3>& u) {
-  const auto nf = static_cast<Index>(u[0]->size());
-  const double* ux = u[0]->data();
-  const double* uy = u[1]->data();
-  const double* uz = u[2]->data();
-  double umax = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : umax) if (nf >= kParallelMin)
-  for (Index i = 0; i < nf; ++i)
-    umax = std::max(umax, std::sqrt(ux[i] * ux[i] + uy[i] * uy[i] + uz[i] * uz[i]));
-  return umax;
-}
+using Terms = BurgersElementMatrices::Weights;
 
 /// a into a matrix with the face_face pattern. Rows are short and sorted: the position of
 /// column f in a row is the number of its columns below f, counted for the six faces at once
@@ -79,74 +47,23 @@ bool scatter(const CsrPattern& p, double* v, const std::array<Index, 6>& faces, 
 
 void assemble_operator(const LevelStructure& s, const std::array<const Vector*, 3>& u,
                        const ConvectionOptions& opt, const Terms& w, CsrMatrix& out) {
-  check_inputs(s, u, opt);
+  const BurgersElementMatrices elements(s, u, opt, w);
   reset_matrix(out, s.face_face);
-  BurgersTerms t;
-  t.mass = w.mass;
-  t.lumped = w.lumped;
-  t.lap = w.lap;
-  t.conv = w.conv;
-  t.upwind = w.conv != 0.0 && opt.kind == Stab::upwind;
-  t.galerkin = w.conv != 0.0 && !t.upwind;
-  t.sd = t.galerkin && opt.kind == Stab::streamline_diffusion && opt.delta_star > 0.0;
-  t.skew = t.galerkin && opt.form != ConvectionOptions::Form::advective;
-  const bool all_faces = opt.form == ConvectionOptions::Form::divergence_corrected;
-  std::vector<char> flux_part(s.mesh->boundary_parts.size(), 0);
-  for (const Index p : opt.flux_parts) {
-    if (p < 0 || static_cast<std::size_t>(p) >= flux_part.size())
-      throw core::Error("fem convection: flux part id " + std::to_string(p) +
-                        " is not a boundary part of the level");
-    flux_part[static_cast<std::size_t>(p)] = 1;
-  }
-  // General elements: the rules of convection.hpp (parallelepipeds: exact integrals, see
-  // convection_kernel.hpp).
-  const int n_general = (w.mass != 0.0 || t.galerkin) ? kConvectionGauss : kLaplaceGauss;
-  const double umax =
-      t.sd && opt.velocity_scale == ConvectionOptions::VelocityScale::domain_max
-          ? max_face_speed(u)
-          : 0.0;
   const mesh::MeshLevel& m = *s.mesh;
-  const double *ux = u[0]->data(), *uy = u[1]->data(), *uz = u[2]->data();
   const CsrPattern& pattern = out.pattern();
   double* values = out.values().data();
   Index bad = std::numeric_limits<Index>::max();
   bool outside = false;
   for_each_element_coloured(
-      s.colouring, [&] { return BurgersKernel(n_general); },
+      s.colouring, [&] { return BurgersKernel(elements.n_general()); },
       [&](BurgersKernel& k, Index e) {
-        if (!k.reinit(mesh::gather_hex(m.vertices, m.elem_vertices[e]))) {
+        Pad6 a;
+        if (!elements.element(k, e, a)) {
 #pragma omp critical(tumble_fem_degenerate)
           bad = std::min(bad, e);
           return;
         }
-        const auto& faces = m.elem_faces[e];
-        std::array<Vec3, 6> uf;
-        for (int f = 0; f < 6; ++f) uf[f] = {ux[faces[f]], uy[faces[f]], uz[faces[f]]};
-        double delta = 0.0;
-        if (t.sd) {
-          const Vec3 mean = (uf[0] + uf[1] + uf[2] + uf[3] + uf[4] + uf[5]) / 6.0;
-          const double unorm = core::norm(mean);
-          const double h = opt.local_h == ConvectionOptions::LocalH::ray && unorm > 0.0
-                               ? k.chord(mean)
-                               : std::cbrt(k.volume());
-          delta = streamline_diffusion_delta(opt, h, unorm, umax);
-        }
-        // Skew forms: the faces whose flux term is added (natural parts; every face of the
-        // divergence-corrected form), and the other boundary faces, whose flux enters their
-        // own row only (see convection.hpp).
-        unsigned flux_faces = 0, row_faces = 0;
-        if (t.skew)
-          for (int f = 0; f < 6; ++f) {
-            const Index part = m.face_boundary[faces[f]];
-            if (all_faces || (part != mesh::kNone && flux_part[static_cast<std::size_t>(part)]))
-              flux_faces |= 1u << f;
-            else if (part != mesh::kNone)
-              row_faces |= 1u << f;
-          }
-        Pad6 a;
-        k.element_matrix(t, uf, delta, opt.viscosity, opt.upwind_theta, a, flux_faces,
-                         row_faces);
-        if (!scatter(pattern, values, faces, a)) {
+        if (!scatter(pattern, values, m.elem_faces[e], a)) {
 #pragma omp atomic write
           outside = true;
         }
@@ -180,12 +97,7 @@ void assemble_convection(const LevelStructure& s, const std::array<const Vector*
 void assemble_burgers_matrix(const LevelStructure& s, const std::array<const Vector*, 3>& u,
                              const ConvectionOptions& opt, const BurgersCoefficients& c,
                              CsrMatrix& a) {
-  Terms w;
-  w.mass = c.alpha;
-  w.lumped = c.lumped_mass;
-  w.lap = c.beta * opt.viscosity;
-  w.conv = c.beta;
-  assemble_operator(s, u, opt, w, a);
+  assemble_operator(s, u, opt, BurgersElementMatrices::burgers(opt, c), a);
 }
 
 const char* to_string(ConvectionOptions::Stabilisation s) {

@@ -61,6 +61,13 @@ class BurgersStep {
 
   std::string describe(int indent = 0) const { return solver_->describe(indent); }
 
+  /// The convection options of the assembly (viscosity nu, flux parts of the outflow), whether
+  /// convection is on (false: N = nu L) and whether the mass is lumped: the terms of
+  /// apply_operator() and apply_mass(), for element-wise residuals.
+  const fem::ConvectionOptions& convection_options() const { return conv_; }
+  bool convection() const { return convection_; }
+  bool lumped_mass() const { return lumped_; }
+
  private:
   /// a = alpha M + beta N(conv) on level l (pattern kept).
   void assemble(int l, const std::array<const Vector*, 3>& conv, double alpha, double beta,

@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "fem/burgers_element.hpp"
 #include "fluid/burgers_step.hpp"
 #include "fluid/dirichlet_data.hpp"
 #include "fluid/projection.hpp"
@@ -365,6 +366,84 @@ std::array<Vector, 3> NavierStokes::momentum_residual() const {
     }
   }
   return r;
+}
+
+void NavierStokes::element_momentum_residual(std::span<const Index> elements,
+                                             std::vector<ElementRows>& out) const {
+  const Impl& s = *impl_;
+  const fem::FemLevel& top = s.fem.finest();
+  const mesh::MeshLevel& m = s.mesh->finest();
+  const BurgersStep& b = s.burgers;
+  const fem::ConvectionOptions& opt = b.convection_options();
+  const Index ne = m.num_elements();
+  for (const Index e : elements)
+    if (e < 0 || e >= ne)
+      throw core::Error("NavierStokes::element_momentum_residual: element " + std::to_string(e) +
+                        " out of range");
+  // The terms of momentum_residual(): N(u) u (apply_operator: alpha 0, beta 1), M x
+  // (apply_mass), B p, the mass form of the body force.
+  Vector zero;
+  std::array<const Vector*, 3> conv{&s.u[0], &s.u[1], &s.u[2]};
+  if (!b.convection()) {
+    zero.assign(s.u[0].size(), 0.0);
+    conv = {&zero, &zero, &zero};
+  }
+  fem::BurgersCoefficients nc;
+  nc.alpha = 0.0;
+  nc.beta = 1.0;
+  nc.lumped_mass = b.lumped_mass();
+  const fem::BurgersElementMatrices n_op(top.structure, conv,
+                                         opt, fem::BurgersElementMatrices::burgers(opt, nc));
+  fem::BurgersElementMatrices::Weights mw;
+  mw.mass = 1.0;
+  mw.lumped = b.lumped_mass();
+  const fem::BurgersElementMatrices m_op(top.structure, conv, opt, mw);
+  std::array<Vector, 3> f;
+  if (s.setup.body_force) f = interpolate_velocity(m, s.setup.body_force, s.t);
+  const bool time_term = s.last_dt > 0.0;
+  const double inv_dt = time_term ? 1.0 / s.last_dt : 0.0;
+
+  out.resize(elements.size());
+  const auto count = static_cast<std::ptrdiff_t>(elements.size());
+  bool degenerate = false;
+#pragma omp parallel if (count >= 64)
+  {
+    fem::BurgersKernel kn(n_op.n_general()), km(m_op.n_general());
+    fem::Pad6 an, am;
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t k = 0; k < count; ++k) {
+      const Index e = elements[static_cast<std::size_t>(k)];
+      if (!n_op.element(kn, e, an) || !m_op.element(km, e, am)) {
+#pragma omp atomic write
+        degenerate = true;
+        continue;
+      }
+      const auto& faces = m.elem_faces[e];
+      ElementRows& r = out[static_cast<std::size_t>(k)];
+      for (int c = 0; c < 3; ++c) {
+        const Vector& u = s.u[c];
+        // B's entry of (face i, element e): rows are faces, columns elements.
+        const linalg::CsrPattern& bp = top.gradient[c].pattern();
+        const std::vector<double>& bv = top.gradient[c].values();
+        for (int i = 0; i < 6; ++i) {
+          double v = 0.0;
+          for (int j = 0; j < 6; ++j) {
+            const Index fj = faces[j];
+            v += an.m[i][j] * u[fj];
+            if (time_term) v += inv_dt * am.m[i][j] * (u[fj] - s.u_prev[c][fj]);
+            if (s.setup.body_force) v -= am.m[i][j] * f[c][fj];
+          }
+          const Index fi = faces[i];
+          for (auto q = bp.row_ptr[fi]; q < bp.row_ptr[fi + 1]; ++q)
+            if (bp.col[static_cast<std::size_t>(q)] == e)
+              v += bv[static_cast<std::size_t>(q)] * s.p[e];
+          r[c][i] = v;
+        }
+      }
+    }
+  }
+  if (degenerate)
+    throw core::Error("NavierStokes::element_momentum_residual: a degenerate element");
 }
 
 long NavierStokes::step_count() const { return impl_->steps; }

@@ -18,6 +18,7 @@
 
 #include <array>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -164,6 +165,15 @@ class NavierStokes {
   ///   r = M (u - u_prev) / dt + nu L u + K(u) u + B p_kin - M f
   /// (kinematic: multiply by rho for a force density). Zero time term before the first step.
   std::array<Vector, 3> momentum_residual() const;
+  /// Element parts of momentum_residual(): out[k][c][i] is element elements[k]'s contribution
+  /// to r_c at its local face i (mesh_types.hpp), i.e. the weak residual on that element
+  /// tested with the face's basis function; summed over the two elements of a face they give
+  /// momentum_residual() there to round-off. Used for the consistent tractions of the
+  /// fictitious boundary (coupling/hydrodynamic_loads.hpp). core::Error for an element out of
+  /// range or a degenerate one.
+  using ElementRows = std::array<std::array<double, 6>, 3>;
+  void element_momentum_residual(std::span<const Index> elements,
+                                 std::vector<ElementRows>& out) const;
 
   /// Macro steps done since construction, set_initial() or set_state() (which reset it to 0),
   /// or as restored by restore_state().

@@ -25,6 +25,7 @@
 #include <cstdio>
 #include <memory>
 #include <numbers>
+#include <span>
 #include <vector>
 
 #include "coupling/element_flags.hpp"
@@ -63,6 +64,7 @@ struct SteadyDrag {
   bool steady = false;
   bool all_ok = true;
   double cd_ap1 = 0, cd_ap2 = 0;
+  double cd_ap2_residual = 0;  // AP2 with StaircaseTraction::residual
   double cd_reaction = 0;  // -rho sum of the momentum residual over the constrained faces
   double lateral_ap1 = 0, lateral_ap2 = 0;  // |F_y, F_z| / F_x
   double max_constrained_speed = 0;         // max |u_f| over the constrained faces [U]
@@ -125,12 +127,18 @@ SteadyDrag run_fixed_sphere() {
     r.steady = ns.time() > kRamp && velocity_change.update(ns.velocity()) < kSteadyTol;
   }
 
-  const coupling::FluidFieldView view{&fine, &ns.velocity(), &ns.kinematic_pressure(), kRho,
-                                      s.viscosity};
-  std::vector<coupling::ParticleLoad> ap1, ap2;
+  coupling::FluidFieldView view{&fine, &ns.velocity(), &ns.kinematic_pressure(), kRho,
+                                s.viscosity, {}};
+  view.element_residual = [&ns](std::span<const mesh::Index> elements,
+                                std::vector<coupling::ElementResidualRows>& rows) {
+    ns.element_momentum_residual(elements, rows);
+  };
+  std::vector<coupling::ParticleLoad> ap1, ap2, ap2_residual;
   coupling::lebedev_loads(view, *bins.back(), &flags.back(), sphere, coupling::lebedev_302(),
                           ap1);
   coupling::staircase_loads(view, flags.back(), sphere, ap2);
+  coupling::staircase_loads(view, flags.back(), sphere, ap2_residual,
+                            coupling::StaircaseTraction::residual);
   const double q = 0.5 * kRho * kU * kU * std::numbers::pi * kR * kR;
   // The discrete force on the body: the volume-integral method of fluid/wall_forces.hpp with
   // the test function 1 on the constrained faces (every face of a flagged element), whose
@@ -141,6 +149,7 @@ SteadyDrag run_fixed_sphere() {
   r.cd_reaction = -kRho * rx / q;
   r.cd_ap1 = ap1[0].force.x / q;
   r.cd_ap2 = ap2[0].force.x / q;
+  r.cd_ap2_residual = ap2_residual[0].force.x / q;
   r.lateral_ap1 = std::hypot(ap1[0].force.y, ap1[0].force.z) / ap1[0].force.x;
   r.lateral_ap2 = std::hypot(ap2[0].force.y, ap2[0].force.z) / ap2[0].force.x;
   for (const mesh::Index f : cons.back().faces) {
@@ -208,6 +217,14 @@ TEST(SphereStreamDrag, FixedSphereInUniformStreamHasCorrelationDrag) {
   // of the DFG benchmark): measured -4.4 .. +1.5 % apart over Re 10 / 20 / 40, d/h 4 / 8 / 12,
   // the boxes and the (P28) variants, -6.4 % with the centre shifted by h/2 (-1.3 % here); 5 %.
   EXPECT_NEAR(r.cd_ap1 / r.cd_reaction, 1.0, 0.05);
+  // AP2 with the residual traction is the reaction force less the momentum change of the
+  // fluid in the flagged elements (NavierStokes::element_momentum_residual summed over the
+  // staircase faces; the flagged elements' own parts cancel: the fluid there is at rest, their
+  // vector areas sum to zero, grad 1 = 0), i.e. the reaction up to the time term of a state
+  // that changes by < 1e-4 per step: asserted within 1e-3.
+  std::printf("C_D AP2 with the residual traction %.5f, reaction %.5f\n", r.cd_ap2_residual,
+              r.cd_reaction);
+  EXPECT_NEAR(r.cd_ap2_residual / r.cd_reaction, 1.0, 1e-3);
   // The staircase's mirror asymmetry (a diagonal shift of the centre) gives a lateral force
   // below 1 % of the drag in every measured variant (0.29 % / 0.17 % here); 2 %.
   EXPECT_LT(r.lateral_ap1, 0.02);

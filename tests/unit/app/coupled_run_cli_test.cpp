@@ -9,11 +9,14 @@
 ///    downwards from rest; the effective configuration has the [coupling] table and
 ///    dem.fluid_density = fluid.density (filled in);
 ///  - `check` reports the coupling and the sub-cycling;
+///  - AP2 with `staircase_traction = "residual"` is named by check, kept in the effective
+///    configuration, and gives a force that opposes the motion below the net weight;
 ///  - a run continued from a checkpoint writes the same rows as the straight run, bit for bit,
 ///    and two identical runs write identical files;
 ///  - input errors (fluid step not a multiple of the DEM step, a differing dem.fluid_density,
-///    fluid.time.cfl, a particle outside the mesh, a DEM checkpoint for a coupled case and a
-///    coupled checkpoint for a DEM or fluid-only case) exit 2 naming file, line and key.
+///    fluid.time.cfl, an unknown staircase_traction, a particle outside the mesh, a DEM
+///    checkpoint for a coupled case and a coupled checkpoint for a DEM or fluid-only case) exit 2
+///    naming file, line and key.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -185,6 +188,32 @@ TEST(CoupledRunCli, RunWritesTheCoupledOutputAndTheSphereSinks) {
   EXPECT_NE(effective.find("fluid_density = 960.0"), std::string::npos) << effective;
 }
 
+TEST(CoupledRunCli, StaircaseWithTheResidualTractionRunsAndTheForceOpposesTheMotion) {
+  // AP2 with staircase_traction = "residual" (coupling/hydrodynamic_loads.hpp) through the case
+  // file: check names it, the effective configuration keeps it, and the run's force is
+  // physical (opposes the motion, below the net weight while the sphere accelerates; the same
+  // bounds as the face-mean run above).
+  const std::string text =
+      replace_once(kCube, "loads = \"staircase\"\n",
+                   "loads = \"staircase\"\nstaircase_traction = \"residual\"\n");
+  const std::string dir = make_case("residual", text);
+  const Result c = tumble("check case.toml", dir);
+  ASSERT_EQ(c.status, 0) << c.err;
+  EXPECT_NE(c.out.find("AP2, staircase of element faces, residual traction"), std::string::npos)
+      << c.out;
+  const Result r = tumble("run case.toml --threads 1", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(slurp(dir + "/out/case.effective.toml").find("staircase_traction = \"residual\""),
+            std::string::npos);
+  const std::vector<double> last = fields(lines(dir + "/out/coupling.csv").back());
+  ASSERT_EQ(last.size(), 18u);
+  const double volume = 4.0 / 3.0 * std::numbers::pi * std::pow(0.0075, 3);
+  const double weight = (1120.0 - 960.0) * volume * 9.81;
+  EXPECT_LT(last[8], 0.0);
+  EXPECT_GT(last[14], 0.0);
+  EXPECT_LT(last[14], weight);
+}
+
 TEST(CoupledRunCli, CheckReportsTheCouplingAndTheSubCycling) {
   const std::string dir = make_case("check", kCube);
   const Result r = tumble("check case.toml", dir);
@@ -240,6 +269,11 @@ TEST(CoupledRunCli, BadInputExits2NamingFileLineAndKeyAndWritesNothing) {
   expect_refused("cfl", cfl, "run case.toml",
                  "case.toml:" + std::to_string(line_containing(cfl, "cfl")) +
                      ": key 'fluid.time.cfl': not used by a coupled case");
+  const std::string traction = replace_once(kCube, "loads = \"staircase\"\n",
+                                            "loads = \"staircase\"\nstaircase_traction = \"exact\"\n");
+  expect_refused("traction", traction, "check case.toml",
+                 "case.toml:" + std::to_string(line_containing(traction, "staircase_traction")) +
+                     ": key 'coupling.staircase_traction'");
   const std::string outside = replace_once(kCube, "upper = [0.04, 0.04, 0.04]",
                                            "upper = [0.04, 0.04, 0.02]");
   expect_refused("outside", outside, "run case.toml",

@@ -48,7 +48,7 @@ struct Field {
   std::array<linalg::Vector, 3> u;
   linalg::Vector p;  // kinematic
   coupling::FluidFieldView view(const mesh::MeshLevel& m, double rho, double mu) const {
-    return {&m, &u, &p, rho, mu};
+    return {&m, &u, &p, rho, mu, {}};
   }
 };
 
