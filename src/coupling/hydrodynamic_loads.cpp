@@ -146,6 +146,19 @@ double face_pressure(const FluidFieldView& f, const LevelFlags& flags, Index e, 
   return p[ei] + s * (p[ei] - p[e2i]);
 }
 
+/// The element beyond local face lf of element e flagged for particle p, if that face is part
+/// of p's staircase: not a mesh boundary face (the particle touches the wall there) and not a
+/// face towards another of p's elements; kNone otherwise.
+Index staircase_neighbour(const mesh::MeshLevel& m, const LevelFlags& flags, Index e, int lf,
+                          int p) {
+  const auto face = static_cast<std::size_t>(m.elem_faces[static_cast<std::size_t>(e)][lf]);
+  const auto& fe = m.face_elems[face];
+  const Index nb = fe[0] == e ? fe[1] : fe[0];
+  if (nb == mesh::kNone || flag_particle(flags.flag[static_cast<std::size_t>(nb)]) == p)
+    return mesh::kNone;
+  return nb;
+}
+
 /// Runs body(i, scratch) for i in [0, n) in parallel (dynamic schedule: particles differ in
 /// cost); the first exception thrown by any body is rethrown after the loop.
 template <class Body>
@@ -303,13 +316,10 @@ void staircase_loads(const FluidFieldView& f, const LevelFlags& flags,
   std::vector<ElementResidualRows> rows;
   if (residual) {
     for (const Index e : elems) {
-      const auto ei = static_cast<std::size_t>(e);
-      const int p = flag_particle(flags.flag[ei]);
+      const int p = flag_particle(flags.flag[static_cast<std::size_t>(e)]);
       for (int lf = 0; lf < 6; ++lf) {
-        const auto& fe = m.face_elems[static_cast<std::size_t>(m.elem_faces[ei][lf])];
-        const Index nb = fe[0] == e ? fe[1] : fe[0];
-        if (nb != mesh::kNone && flag_particle(flags.flag[static_cast<std::size_t>(nb)]) != p)
-          outside.push_back(nb);
+        const Index nb = staircase_neighbour(m, flags, e, lf, p);
+        if (nb != mesh::kNone) outside.push_back(nb);
       }
     }
     std::sort(outside.begin(), outside.end());
@@ -327,17 +337,9 @@ void staircase_loads(const FluidFieldView& f, const LevelFlags& flags,
     for (std::size_t k = start[i]; k < start[i + 1]; ++k) {
       const Index e = elems[k];
       for (int lf = 0; lf < 6; ++lf) {
+        const Index nb = staircase_neighbour(m, flags, e, lf, static_cast<int>(i));
+        if (nb == mesh::kNone) continue;
         const auto face = static_cast<std::size_t>(m.elem_faces[static_cast<std::size_t>(e)][lf]);
-        const auto& fe = m.face_elems[face];
-        const Index nb = fe[0] == e ? fe[1] : fe[0];
-        if (nb == mesh::kNone) continue;  // mesh boundary: the particle touches the wall
-        if (flag_particle(flags.flag[static_cast<std::size_t>(nb)]) == static_cast<int>(i))
-          continue;  // inside the particle's elements
-        // Exact vector area int n dA, oriented out of face_elems[0], then out of e.
-        const auto& fv = m.face_vertices[face];
-        Vec3 area = mesh::quad_vector_area(
-            {m.vertices[fv[0]], m.vertices[fv[1]], m.vertices[fv[2]], m.vertices[fv[3]]});
-        if (fe[0] != e) area = -area;
         int lf_nb = 0;  // the face's local index in the outside element
         while (m.elem_faces[static_cast<std::size_t>(nb)][lf_nb] != static_cast<Index>(face))
           ++lf_nb;
@@ -350,6 +352,11 @@ void staircase_loads(const FluidFieldView& f, const LevelFlags& flags,
                                  r[1][static_cast<std::size_t>(lf_nb)],
                                  r[2][static_cast<std::size_t>(lf_nb)]};
         } else {
+          // Exact vector area int n dA, oriented out of face_elems[0], then out of e.
+          const auto& fv = m.face_vertices[face];
+          Vec3 area = mesh::quad_vector_area(
+              {m.vertices[fv[0]], m.vertices[fv[1]], m.vertices[fv[2]], m.vertices[fv[3]]});
+          if (m.face_elems[face][0] != e) area = -area;
           const double p_nb = face_pressure(f, flags, nb, lf_nb);
           df = face_stress(f, nb, lf_nb, p_nb, scratch).traction(area);
         }
