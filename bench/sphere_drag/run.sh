@@ -17,6 +17,9 @@
 #     stabilisation  the test's set-up with streamline diffusion (delta* 0.1) and Galerkin
 #     outside     d/h = 8, 12, 16 without the (P28) faces (--outside free: the faces of boundary
 #                 elements outside the sphere are left free), against the resolution sweep
+#     interpolate  the outside faces by the line interpolation (--outside interpolate,
+#                 [coupling] outside_rule = "line_interpolation"): the test's set-up, d/h 12,
+#                 shifts 0 and h/2, do-nothing sides at W = 6 and 8 d
 # The runs are deterministic: a case already run (a log in the output folder whose first line
 # is "case: <the same options>") is copied, not repeated. --table-only: tabulate the existing
 # logs of the sweeps, run nothing. Each run uses OMP_NUM_THREADS=T (default 2).
@@ -25,7 +28,7 @@ set -euo pipefail
 
 build_dir=$(cd "${1:?usage: run.sh BUILD_DIR [options]}" && pwd)
 shift
-sweeps="test resolution position confinement length stabilisation outside"
+sweeps="test resolution position confinement length stabilisation outside interpolate"
 threads=2
 max_load=1.2
 wait_minutes=30
@@ -64,6 +67,10 @@ cases_of() {
     stabilisation) echo "$base|$base --stab sd --delta 0.1|$base --stab none" ;;
     outside)
       echo "$base --outside free|$base --dh 12 --outside free|$base --dh 16 --outside free" ;;
+    interpolate)
+      echo "$base --outside interpolate|$base --dh 12 --outside interpolate|$base --shift 0 \
+--outside interpolate|$base --shift 0.5 --outside interpolate|$base --sides open --width 6 \
+--outside interpolate|$base --sides open --width 8 --outside interpolate" ;;
     *) echo "run.sh: unknown sweep $1" >&2; exit 1 ;;
   esac
 }

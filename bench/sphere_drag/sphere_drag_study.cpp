@@ -23,11 +23,12 @@
 ///   sphere_drag_study [--re RE] [--dh N] [--width W] [--up A] [--down B] [--sides wall|open]
 ///                     [--shift S] [--dt DT] [--scheme be|fs] [--stab upwind|sd|none]
 ///                     [--delta D] [--tol T] [--max-steps N] [--ramp T] [--refinements R]
-///                     [--every K] [--outside blend|free] [--nl-tol T]
+///                     [--every K] [--outside blend|free|interpolate] [--nl-tol T]
 /// Defaults: Re 20, d/h 8, W 4, up 2, down 4, wall sides, shift 0, dt 0.25, backward Euler,
 /// upwind, tol 1e-5, 400 steps, ramp 1, refinements: the most (<= 3) that divide the mesh,
 /// outside faces blended by (P28) ("free": ConstraintOptions::blend_outside = false, the faces
-/// of boundary elements outside the sphere are not constrained), nonlinear rel_tol 1e-5 per
+/// of boundary elements outside the sphere are not constrained; "interpolate":
+/// OutsideRule::line_interpolation, reconstructed from the free face beyond), nonlinear rel_tol 1e-5 per
 /// sub-step (a steady state is a fixed point of the step whatever --nl-tol).
 /// Output: progress lines and one final "RESULT key=value ..." line (bench/sphere_drag/run.sh).
 /// Exit status 1 when the steady state was not reached. Threads: OMP_NUM_THREADS.
@@ -65,6 +66,7 @@ struct Options {
   double re = 20, dh = 8, width = 4, up = 2, down = 4, shift = 0;
   bool open_sides = false;
   bool blend_outside = true;
+  bool interpolate_outside = false;  ///< --outside interpolate
   double dt = 0.25, delta = 0.1, tol = 1e-5, ramp = 1.0, nl_tol = 1e-5;
   fl::TimeScheme scheme = fl::TimeScheme::backward_euler;
   Stab stab = Stab::upwind;
@@ -76,7 +78,7 @@ struct Options {
                "sphere_drag_study: %s\nusage: sphere_drag_study [--re RE] [--dh N] [--width W] "
                "[--up A] [--down B] [--sides wall|open] [--shift S] [--dt DT] [--scheme be|fs] "
                "[--stab upwind|sd|none] [--delta D] [--tol T] [--max-steps N] [--ramp T] "
-               "[--refinements R] [--every K] [--outside blend|free] [--nl-tol T]\n",
+               "[--refinements R] [--every K] [--outside blend|free|interpolate] [--nl-tol T]\n",
                what.c_str());
   std::exit(2);
 }
@@ -103,7 +105,10 @@ Options parse(int argc, char** argv) {
     else if (k == "--refinements") o.refinements = std::atoi(v.c_str());
     else if (k == "--every") o.every = std::atoi(v.c_str());
     else if (k == "--sides" && (v == "wall" || v == "open")) o.open_sides = v == "open";
-    else if (k == "--outside" && (v == "blend" || v == "free")) o.blend_outside = v == "blend";
+    else if (k == "--outside" && (v == "blend" || v == "free" || v == "interpolate")) {
+      o.blend_outside = v != "free";
+      o.interpolate_outside = v == "interpolate";
+    }
     else if (k == "--scheme" && v == "be") o.scheme = fl::TimeScheme::backward_euler;
     else if (k == "--scheme" && v == "fs") o.scheme = fl::TimeScheme::fractional_step_theta;
     else if (k == "--stab" && v == "upwind") o.stab = Stab::upwind;
@@ -189,6 +194,7 @@ int main(int argc, char** argv) {
   copt.fluid_density = rho;
   copt.fluid_viscosity = s.viscosity;
   copt.blend_outside = o.blend_outside;
+  if (o.interpolate_outside) copt.outside_rule = tumble::coupling::OutsideRule::line_interpolation;
 
   const double area = std::numbers::pi * R * R, q = 0.5 * rho * U * U * area;
   const double cd_sn = schiller_naumann(o.re), cd_cgw = clift_grace_weber(o.re);
@@ -197,7 +203,7 @@ int main(int argc, char** argv) {
               "%%, %s, dt %g, stabilisation %s, %d thread(s); C_D Schiller-Naumann %.4f, "
               "Clift-Grace-Weber %.4f; set-up %.1f s\n",
               o.re, o.dh, hi.x, hi.y, hi.z, nx, ny, ny, nl, fine.num_elements(), side.c_str(),
-              o.shift, o.blend_outside ? "blend" : "free", 100 * area / (o.width * o.width),
+              o.shift, !o.blend_outside ? "free" : o.interpolate_outside ? "interpolate" : "blend", 100 * area / (o.width * o.width),
               fl::to_string(o.scheme), o.dt, fem::to_string(o.stab), omp_get_max_threads(), cd_sn,
               cd_cgw, seconds());
   std::fflush(stdout);
@@ -271,7 +277,7 @@ int main(int argc, char** argv) {
               "t=%g cd_ap1=%.5f cd_ap2=%.5f cd_reaction=%.5f cd_sn=%.5f cd_cgw=%.5f "
               "lateral_ap1=%.2e lateral_ap2=%.2e req_r=%.4f wall_s=%.1f\n",
               o.re, o.dh, o.width, o.up, o.down, side.c_str(), o.shift, fem::to_string(o.stab),
-              fl::to_string(o.scheme), o.dt, o.blend_outside ? "blend" : "free",
+              fl::to_string(o.scheme), o.dt, !o.blend_outside ? "free" : o.interpolate_outside ? "interpolate" : "blend",
               fine.num_elements(), omp_get_max_threads(), steps, steady ? 1 : 0, failed, change,
               ns.time(), cd1, cd2, cdr, cd_sn, cd_cgw,
               std::hypot(ap1[0].force.y, ap1[0].force.z) / ap1[0].force.x,

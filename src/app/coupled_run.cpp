@@ -43,6 +43,9 @@ coupling::CouplingSettings coupling_settings(const config::CouplingParams& c) {
                              : coupling::StaircaseTraction::face_mean;
   s.constraints.blend_inside = c.blend_inside;
   s.constraints.blend_outside = c.blend_outside;
+  s.constraints.outside_rule = c.outside_rule == config::OutsideRuleChoice::line_interpolation
+                                   ? coupling::OutsideRule::line_interpolation
+                                   : coupling::OutsideRule::exp_blend;
   s.bin_edge = c.bin_edge;
   s.semi_implicit_drag = c.semi_implicit_drag;
   return s;

@@ -100,7 +100,10 @@ std::string coupling_summary(const config::CaseParams& p) {
       lebedev ? std::string("AP1, Lebedev 302 points on a sphere just outside the flagged elements")
               : fmt::format("AP2, staircase of element faces, {} traction",
                             config::to_string(c.staircase_traction)),
-      c.blend_inside ? "on" : "off", c.blend_outside ? "on" : "off",
+      c.blend_inside ? "on" : "off",
+      !c.blend_outside                                              ? "off"
+      : c.outside_rule == config::OutsideRuleChoice::line_interpolation ? "line interpolation"
+                                                                    : "on",
       c.bin_edge > 0 ? fmt::format("{:g} m", c.bin_edge) : std::string("automatic"),
       c.semi_implicit_drag ? "semi-implicit" : "explicit");
   out += fmt::format("  time: fluid dt = {:g} s = {} DEM steps of {:g} s; buoyancy with "

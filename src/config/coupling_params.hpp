@@ -31,13 +31,24 @@ struct EnumNames<StaircaseTractionChoice> {
        {"residual", StaircaseTractionChoice::residual}}};
 };
 
+enum class OutsideRuleChoice { exp_blend, line_interpolation };
+
+template <>
+struct EnumNames<OutsideRuleChoice> {
+  static constexpr std::array<EnumEntry<OutsideRuleChoice>, 2> entries{
+      {{"exp_blend", OutsideRuleChoice::exp_blend},
+       {"line_interpolation", OutsideRuleChoice::line_interpolation}}};
+};
+
 struct CouplingParams {
   LoadMethodChoice loads = LoadMethodChoice::lebedev;  ///< AP1 (lebedev) or AP2 (staircase)
   /// AP2's face traction: the outside element's part of the momentum residual (default), or
   /// the face mean of the outside element's stress (coupling/hydrodynamic_loads.hpp)
   StaircaseTractionChoice staircase_traction = StaircaseTractionChoice::residual;
   bool blend_inside = true;   ///< (P27) area-fraction blend on inside faces next to the fluid
-  bool blend_outside = true;  ///< (P28) exp(-Re_p |alpha|) blend on boundary-element faces
+  bool blend_outside = true;  ///< constrain the boundary-element faces outside the particle
+  /// ...by (P28)'s exp(-Re_p |alpha|) blend or by the interpolation from the fluid beyond
+  OutsideRuleChoice outside_rule = OutsideRuleChoice::exp_blend;
   double bin_edge = 0;        ///< element-bin cell edge [m]; 0 = two element sizes per level
   bool semi_implicit_drag = false;  ///< the held fluid force corrected by -k (U - U^n)
 };

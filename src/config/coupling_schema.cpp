@@ -16,6 +16,7 @@ CouplingParams read_coupling(TableReader& r) {
       "staircase_traction", StaircaseTractionChoice::residual);
   c.blend_inside = r.boolean("blend_inside", true);
   c.blend_outside = r.boolean("blend_outside", true);
+  c.outside_rule = r.enumeration<OutsideRuleChoice>("outside_rule", OutsideRuleChoice::exp_blend);
   c.bin_edge = r.number("bin_edge", 0.0, non_negative());
   c.semi_implicit_drag = r.boolean("semi_implicit_drag", false);
   r.finish();

@@ -1,6 +1,8 @@
 /// build_face_constraints: claims (face, particle, signed distance) from the faces of the
 /// marked elements, sorted and reduced to one winner per face, then the rule of each face
-/// ((P26)/(P27)/(P28)) and, on the finest level, its value (in parallel over the faces).
+/// ((P26)/(P27)/(P28)) and, on the finest level, its value (in parallel over the faces); the
+/// outside faces by (P28) or by the line interpolation from the fluid face beyond
+/// (velocity_constraints.hpp).
 #include "coupling/velocity_constraints.hpp"
 
 #include <algorithm>
@@ -54,6 +56,37 @@ bool adjoins_fluid(const mesh::MeshLevel& level, const LevelFlags& flags, mesh::
     if (e != mesh::kNone && flags.flag[e] == 0) return true;
   }
   return false;
+}
+
+/// The face of element e opposite its face f: the one sharing no vertex with f.
+mesh::Index opposite_face(const mesh::MeshLevel& level, mesh::Index e, mesh::Index f) {
+  const auto& fv = level.face_vertices[f];
+  for (const mesh::Index g : level.elem_faces[e]) {
+    bool shares = false;
+    for (const mesh::Index v : level.face_vertices[g]) {
+      shares = shares || std::find(fv.begin(), fv.end(), v) != fv.end();
+    }
+    if (!shares) return g;
+  }
+  return mesh::kNone;
+}
+
+/// The probe face f' of an outside face f of particle p for OutsideRule::line_interpolation
+/// (velocity_constraints.hpp), kNone when the face keeps the (P28) blend: no fluid element
+/// across f, f' constrained itself (`constrained`: the sorted constrained faces), or f' not
+/// farther from the surface than f.
+mesh::Index probe_face(const mesh::MeshLevel& level, const LevelFlags& flags,
+                       const std::vector<mesh::Index>& constrained, mesh::Index f, double d_f,
+                       const RigidSphere& p) {
+  mesh::Index fluid = mesh::kNone;
+  for (const mesh::Index e : level.face_elems[f]) {
+    if (e != mesh::kNone && flags.flag[e] == 0) fluid = e;
+  }
+  if (fluid == mesh::kNone) return mesh::kNone;
+  const mesh::Index g = opposite_face(level, fluid, f);
+  if (g == mesh::kNone || std::binary_search(constrained.begin(), constrained.end(), g))
+    return mesh::kNone;
+  return p.signed_distance(level.face_centre[g]) > d_f ? g : mesh::kNone;
 }
 
 }  // namespace
@@ -140,6 +173,22 @@ ConstraintStats build_face_constraints(const mesh::MeshLevel& level, const Level
 
   const double rho_over_mu = options.fluid_density / options.fluid_viscosity;
   const auto n = static_cast<std::ptrdiff_t>(nc);
+
+  // Probe faces of the outside faces under the line interpolation (kNone: the (P28) blend).
+  std::vector<mesh::Index> probe;
+  if (options.outside_rule == OutsideRule::line_interpolation) {
+    probe.assign(nc, mesh::kNone);
+    std::int64_t interpolated = 0;
+#pragma omp parallel for schedule(static) reduction(+ : interpolated) if (n >= kParallelMin)
+    for (std::ptrdiff_t k = 0; k < n; ++k) {
+      if (rule[k] != Rule::kDistance) continue;
+      const Claim& c = claims[k];
+      probe[k] = probe_face(level, flags, out.faces, c.face, c.dist, particles[c.particle]);
+      if (probe[k] != mesh::kNone) ++interpolated;
+    }
+    stats.interpolated = interpolated;
+  }
+
 #pragma omp parallel for schedule(static) if (n >= kParallelMin)
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     const Claim& c = claims[k];
@@ -150,6 +199,11 @@ ConstraintStats build_face_constraints(const mesh::MeshLevel& level, const Level
     if (rule[k] == Rule::kArea) {  // (P27)
       const double phi = face_area_fraction(level, c.face, p);
       value = (1.0 - phi) * uf + phi * target;
+    } else if (rule[k] == Rule::kDistance && !probe.empty() && probe[k] != mesh::kNone) {
+      const mesh::Index g = probe[k];  // line interpolation from the fluid face g beyond
+      const core::Vec3 ug{(*u)[0][g], (*u)[1][g], (*u)[2][g]};
+      const core::Vec3 wg = ug - p.rigid_velocity(level.face_centre[g]);
+      value = target + (c.dist / p.signed_distance(level.face_centre[g])) * wg;
     } else if (rule[k] == Rule::kDistance) {  // (P28), Luo et al. 2007
       const double diameter = 2.0 * p.radius;
       const double re_p = rho_over_mu * core::norm(p.velocity - uf) * diameter;

@@ -8,7 +8,8 @@
 ///  - (P28) a face of a boundary element -(i+1) whose centre lies outside the particle:
 ///    u_f = (1 - phi_R) u_f + phi_R (U_i + omega_i x r_p), phi_R = exp(-Re_p |alpha|),
 ///    Re_p = rho_f |U_i - u_f| D_i / mu_f, alpha = h / D_i, h = distance of the face centre to
-///    the sphere (Luo et al. 2007).
+///    the sphere (Luo et al. 2007). The option OutsideRule::line_interpolation replaces it by a
+///    reconstruction from the fluid (below).
 /// r_p = face centre - X_i. On the finest level the blended values use the current fluid face
 /// velocity u_f (the face value at the DoF); coarse levels get the faces only (the multigrid
 /// needs the rows, not values): exactly the faces the finest-level rule would list, whatever u.
@@ -22,6 +23,20 @@
 /// The rigid velocity of (P26)-(P28) is evaluated at the face centre: the Q1~ DoF is the face
 /// mean, and the rigid field is linear in x, so its area mean over a face is exactly its value
 /// at the face centroid (mesh::MeshLevel::face_centre).
+/// The seed's blends (P27)/(P28) use the current value of the face, which after the first step
+/// is the value they imposed themselves: repeated every step, u_f -> U_rigid, so every face of a
+/// boundary element ends up rigid and the body is up to h/2 larger than the particle (docs/
+/// coupling.md). OutsideRule::line_interpolation instead reconstructs the (P28) faces from the
+/// free fluid (Fadlun et al. 2000, J. Comput. Phys. 161:35; normal-distance form as Gilmanov and
+/// Sotiropoulos 2005, J. Comput. Phys. 207:457): with w = u - U_rigid the velocity relative to
+/// the body, which vanishes on its surface and varies near it mainly with the distance d to it,
+///    u_f = U_rigid(x_f) + (d_f / d_f') w(f'),   w(f') = u(f') - U_rigid(x_f'),
+/// f' = the face opposite f in the fluid element across f (the grid line away from the body),
+/// d = the distance of a face centre to the surface. Exact for a relative velocity linear in
+/// d; f' is a free DoF, so the imposed value does not feed back into itself (d_f / d_f' <= 1/3
+/// on a uniform mesh: the lag of one step is a contraction). A face with no fluid element across
+/// it, whose f' is itself constrained or not farther from the surface, keeps the (P28) blend
+/// (ConstraintStats::interpolated counts the reconstructed ones).
 /// Cost O(marked elements) (plus a sort of their faces).
 #pragma once
 
@@ -40,18 +55,26 @@ namespace tumble::coupling {
 /// Samples per direction for the face area fraction phi_A of (P27).
 inline constexpr int kAreaSamples = 8;
 
+/// The rule of the faces outside a particle (of its boundary elements).
+enum class OutsideRule : std::uint8_t {
+  exp_blend,           ///< (P28), the seed's
+  line_interpolation,  ///< reconstruction from the fluid face beyond (header comment)
+};
+
 struct ConstraintOptions {
   double fluid_density = 1.0;     ///< rho_f [kg/m^3] (Re_p of (P28))
   double fluid_viscosity = 1.0;   ///< mu_f [Pa s]
   bool blend_inside = true;       ///< (P27); false: (P26) also on faces adjoining the fluid
   bool blend_outside = true;      ///< (P28); false: faces outside particles are not constrained
+  OutsideRule outside_rule = OutsideRule::exp_blend;  ///< how the outside faces are set
 };
 
 /// How many faces of one build_face_constraints call got each rule.
 struct ConstraintStats {
   std::int64_t rigid = 0;         ///< (P26) (and (P27) faces when blend_inside = false)
   std::int64_t area_blended = 0;  ///< (P27)
-  std::int64_t distance_blended = 0;  ///< (P28)
+  std::int64_t distance_blended = 0;  ///< (P28), either rule
+  std::int64_t interpolated = 0;  ///< of those, reconstructed by line_interpolation (finest level)
 };
 
 /// Constraints of one level from its flags. `u` (three face vectors of the level) is the

@@ -16,8 +16,11 @@
 ///    AP2 lies 3 .. 15 % above it;
 ///  - no lateral force beyond the asymmetry of the staircase;
 ///  - at the steady state every constrained face is at rest: the (P27)/(P28) blends
-///    u <- (1 - phi) u + phi U_p evaluated with the current u have the fixed point u = U_p = 0.
-/// Cost: 45 steps on 49,152 elements, about 20 s on one thread.
+///    u <- (1 - phi) u + phi U_p evaluated with the current u have the fixed point u = U_p = 0;
+///  - with the outside faces by the line interpolation (ConstraintOptions::outside_rule) they
+///    move, the drag lies between those of the smaller and the larger discrete body, AP1 still
+///    equals the reaction force.
+/// Cost: two runs of 45 steps on 49,152 elements, about 40 s on one thread.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -70,7 +73,7 @@ struct SteadyDrag {
   double max_constrained_speed = 0;         // max |u_f| over the constrained faces [U]
 };
 
-SteadyDrag run_fixed_sphere() {
+SteadyDrag run_fixed_sphere(coupling::OutsideRule outside_rule) {
   const double h = kD / kPerD;
   const int nx = static_cast<int>((kUp + kDown) * kPerD), ny = static_cast<int>(kWidth * kPerD);
   constexpr int kRefine = 3;  // coarse 6 x 4 x 4, four multigrid levels
@@ -110,6 +113,7 @@ SteadyDrag run_fixed_sphere() {
   coupling::ConstraintOptions copt;
   copt.fluid_density = kRho;
   copt.fluid_viscosity = s.viscosity;
+  copt.outside_rule = outside_rule;
 
   SteadyDrag r;
   fluid::VelocityChange velocity_change(ns.velocity());
@@ -165,7 +169,7 @@ SteadyDrag run_fixed_sphere() {
 
 // One TEST: gtest_discover_tests runs every TEST in its own process, and the run is the cost.
 TEST(SphereStreamDrag, FixedSphereInUniformStreamHasCorrelationDrag) {
-  const SteadyDrag r = run_fixed_sphere();
+  const SteadyDrag r = run_fixed_sphere(coupling::OutsideRule::exp_blend);
   const double cgw = clift_grace_weber(kRe), sn = schiller_naumann(kRe);  // 2.7147, 2.6095
   std::printf("steps %d (steady %d, ok %d): C_D AP1 %.4f (%+.1f %% vs CGW %.4f, %+.1f %% vs SN "
               "%.4f), AP2 %.4f (%+.1f %%, %+.1f %%), reaction %.4f; lateral/drag AP1 %.1e, AP2 "
@@ -232,4 +236,25 @@ TEST(SphereStreamDrag, FixedSphereInUniformStreamHasCorrelationDrag) {
   // The blends' fixed point: u = (1 - phi) u + phi U_p with phi > 0 gives u = U_p = 0 (measured
   // exactly 0: phi rounds to 1 once u is small).
   EXPECT_LT(r.max_constrained_speed, 1e-6);
+
+  // The outside faces by the line interpolation (OutsideRule::line_interpolation) instead:
+  // reconstructed from the free fluid beyond them, they move (no fixed point at rest), and the
+  // body lies between the inside faces alone (outside faces free: AP1 -11.0 % at d/h 8,
+  // bench/sphere_drag/README.md) and the flagged elements (the blend's body): its drag lies
+  // strictly between, i.e. below the blend's and above 0.89 of it (measured 0.949: 3.2333 vs
+  // 3.4082; the study at the test's tolerances gives 3.2242 / 2.9774 at the shifts 0 / h/2,
+  // against the blend's 3.3293 / 3.0879 at tighter ones).
+  // AP1 against the discrete reaction force as above (0.977 here, 0.966 / 0.923 at the shifts
+  // 0 / h/2): 5 %. Its speed on the faces: the relative velocity at d <= h/2 from a surface the
+  // stream passes at U, a large fraction of U at the equator (0.245 U measured): > 0.05 U.
+  const SteadyDrag li = run_fixed_sphere(coupling::OutsideRule::line_interpolation);
+  std::printf("line interpolation: steps %d, C_D AP1 %.4f (%.3f x the blend's), reaction %.4f, "
+              "max |u| on constrained faces %.3f U\n",
+              li.steps, li.cd_ap1, li.cd_ap1 / r.cd_ap1, li.cd_reaction, li.max_constrained_speed);
+  EXPECT_TRUE(li.steady);
+  EXPECT_TRUE(li.all_ok);
+  EXPECT_LT(li.cd_ap1, r.cd_ap1);
+  EXPECT_GT(li.cd_ap1, 0.89 * r.cd_ap1);
+  EXPECT_NEAR(li.cd_ap1 / li.cd_reaction, 1.0, 0.05);
+  EXPECT_GT(li.max_constrained_speed, 0.05);
 }

@@ -15,9 +15,10 @@
 ///  - a run continued from a checkpoint writes the same rows as the straight run, bit for bit,
 ///    and two identical runs write identical files;
 ///  - input errors (fluid step not a multiple of the DEM step, a differing dem.fluid_density,
-///    fluid.time.cfl, an unknown staircase_traction, a particle outside the mesh, a DEM
-///    checkpoint for a coupled case and a coupled checkpoint for a DEM or fluid-only case) exit 2
-///    naming file, line and key.
+///    fluid.time.cfl, an unknown staircase_traction or outside_rule, a particle outside the
+///    mesh, a DEM checkpoint for a coupled case and a coupled checkpoint for a DEM or fluid-only
+///    case) exit 2 naming file, line and key; outside_rule = "line_interpolation" is named by
+///    check.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -280,6 +281,16 @@ TEST(CoupledRunCli, BadInputExits2NamingFileLineAndKeyAndWritesNothing) {
   expect_refused("traction", traction, "check case.toml",
                  "case.toml:" + std::to_string(line_containing(traction, "staircase_traction")) +
                      ": key 'coupling.staircase_traction'");
+  const std::string rule = replace_once(kCube, "loads = \"staircase\"\n",
+                                        "loads = \"staircase\"\noutside_rule = \"ghost\"\n");
+  expect_refused("rule", rule, "check case.toml",
+                 "case.toml:" + std::to_string(line_containing(rule, "outside_rule")) +
+                     ": key 'coupling.outside_rule'");
+  const std::string interpolated = replace_once(
+      kCube, "loads = \"staircase\"\n", "loads = \"staircase\"\noutside_rule = \"line_interpolation\"\n");
+  const Result li = tumble("check case.toml", make_case("line_interpolation", interpolated));
+  ASSERT_EQ(li.status, 0) << li.err;
+  EXPECT_NE(li.out.find("(P28) line interpolation"), std::string::npos) << li.out;
   const std::string outside = replace_once(kCube, "upper = [0.04, 0.04, 0.04]",
                                            "upper = [0.04, 0.04, 0.02]");
   expect_refused("outside", outside, "run case.toml",

@@ -3,7 +3,9 @@
 /// values U + omega x r on inside faces, a fluid moving rigidly with the particle left unchanged,
 /// zero values for fluid and particle at rest, phi_A against the exact area of a square cut by a
 /// large disc, phi_R = exp(-Re_p |alpha|) by hand, coarse levels (faces only), the two switches,
-/// the nearer-surface rule for a face claimed by two particles, wall faces, input errors.
+/// the nearer-surface rule for a face claimed by two particles, wall faces, input errors; the
+/// line interpolation of the outside faces: exact for a relative velocity linear in the
+/// distance to the surface, and a fixed point of the repeated step where (P28) drifts to rigid.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -374,6 +376,92 @@ TEST(VelocityConstraints, BlendSwitches) {
   EXPECT_EQ(std::int64_t(no_out.faces.size()), s.rigid + s.area_blended);
   for (const mesh::Index f : no_out.faces) {
     EXPECT_LT(ps[0].signed_distance(fine().face_centre[f]), 0);
+  }
+}
+
+/// u = U_rigid(x) + a d(x), d the signed distance to the sphere: the relative velocity
+/// vanishes on the surface and is linear in d, which the line interpolation reproduces exactly.
+Vec3 linear_in_distance(const RigidSphere& p, const Vec3& x) {
+  const Vec3 a{0.7, -0.4, 0.2};
+  return p.rigid_velocity(x) + p.signed_distance(x) * a;
+}
+
+TEST(VelocityConstraints, LineInterpolationIsExactForAVelocityLinearInTheDistance) {
+  const std::vector<RigidSphere> ps{moving_sphere()};
+  const LevelFlags fl = flags_of(fine(), ps);
+  const Velocity u = field(fine(), [&](const Vec3& x) { return linear_in_distance(ps[0], x); });
+  ConstraintOptions o;
+  o.outside_rule = tumble::coupling::OutsideRule::line_interpolation;
+  FaceConstraints c;
+  const ConstraintStats s = build_face_constraints(fine(), fl, ps, &u, o, c);
+  const auto ex = check_faces(fine(), fl, ps, o, c, s);  // same faces and rules as (P28)
+  FaceConstraints blend;
+  build_face_constraints(fine(), fl, ps, &u, ConstraintOptions{}, blend);
+  ASSERT_EQ(blend.faces, c.faces);
+  std::int64_t exact = 0;
+  double blend_error = 0;
+  for (std::size_t k = 0; k < c.faces.size(); ++k) {
+    const Vec3 want = linear_in_distance(ps[0], fine().face_centre[c.faces[k]]);
+    if (ex.at(c.faces[k]).rule != kDistance) {
+      EXPECT_EQ(value(c, k).x, value(blend, k).x);  // inside faces: as without the option
+      continue;
+    }
+    blend_error = std::max(blend_error, tumble::core::norm(value(blend, k) - want));
+    // Values O(1); the ratio d_f / d_f' and two rigid velocities round to a few ulps.
+    if (tumble::core::norm(value(c, k) - want) < 1e-14) {
+      ++exact;
+    } else {  // a face without a free probe keeps the (P28) blend
+      EXPECT_LT(tumble::core::norm(value(c, k) - value(blend, k)), 1e-15);
+    }
+  }
+  std::printf("%lld outside faces, %lld interpolated (%lld exact); (P28) blend max error %.3e\n",
+              (long long)s.distance_blended, (long long)s.interpolated, (long long)exact,
+              blend_error);
+  EXPECT_EQ(exact, s.interpolated);
+  // On this isolated sphere every outside face has a fluid element across it whose opposite
+  // face is free and farther out.
+  EXPECT_EQ(s.interpolated, s.distance_blended);
+  EXPECT_GT(s.interpolated, 0);
+  // ...which (P28) does not reproduce: |a| d reaches ~0.8 x 1/32 on these faces.
+  EXPECT_GT(blend_error, 1e-3);
+}
+
+TEST(VelocityConstraints, LineInterpolationIsAFixedPointWhereTheBlendDriftsToRigid) {
+  // The fluid step keeps a constrained face at its imposed value; the next step blends that
+  // value again. Repeated, (P28) contracts every outside face to the rigid velocity
+  // (u <- (1 - phi) u + phi U_rigid), the line interpolation keeps the exact profile (it reads
+  // only free faces).
+  const std::vector<RigidSphere> ps{moving_sphere()};
+  const LevelFlags fl = flags_of(fine(), ps);
+  for (const auto rule : {tumble::coupling::OutsideRule::exp_blend,
+                          tumble::coupling::OutsideRule::line_interpolation}) {
+    Velocity u = field(fine(), [&](const Vec3& x) { return linear_in_distance(ps[0], x); });
+    ConstraintOptions o;
+    o.fluid_density = 1.0;
+    o.fluid_viscosity = 0.05;  // Re_p ~ 2-5: phi_R ~ 0.7-0.9 on these faces
+    o.outside_rule = rule;
+    FaceConstraints c;
+    double w0 = 0, w = 0;
+    for (int step = 0; step < 30; ++step) {
+      build_face_constraints(fine(), fl, ps, &u, o, c);
+      w = 0;
+      for (std::size_t k = 0; k < c.faces.size(); ++k) {
+        const mesh::Index f = c.faces[k];
+        const Vec3 x = fine().face_centre[f];
+        if (ps[0].signed_distance(x) < 0) continue;
+        w = std::max(w, tumble::core::norm(value(c, k) - ps[0].rigid_velocity(x)));
+        for (int d = 0; d < 3; ++d) u[d][f] = c.values[d][k];
+      }
+      if (step == 0) w0 = w;
+    }
+    std::printf("%s: max |u - U_rigid| on outside faces %.4e after 1 step, %.4e after 30\n",
+                rule == tumble::coupling::OutsideRule::exp_blend ? "exp_blend" : "line", w0, w);
+    if (rule == tumble::coupling::OutsideRule::exp_blend) {
+      EXPECT_LT(w, 1e-6 * w0);  // (1 - phi_R)^30 with phi_R >= 0.5: < 1e-9
+    } else {
+      EXPECT_NEAR(w, w0, 1e-14);
+      EXPECT_GT(w0, 1e-2);  // |a| d on the farthest outside face (~0.8 x 1/32)
+    }
   }
 }
 
