@@ -18,8 +18,9 @@
 #     outside     d/h = 8, 12, 16 without the (P28) faces (--outside free: the faces of boundary
 #                 elements outside the sphere are left free), against the resolution sweep
 #     interpolate  the outside faces by the line interpolation (--outside interpolate,
-#                 [coupling] outside_rule = "line_interpolation"): the test's set-up, d/h 12,
-#                 shifts 0 and h/2, do-nothing sides at W = 6 and 8 d
+#                 [coupling] outside_rule = "line_interpolation"), at the regression test's
+#                 tolerances (nonlinear 1e-2, steady 1e-4): the test's set-up, shifts 0 and
+#                 h/2, do-nothing sides at W = 6 and 8 d, d/h 12
 # The runs are deterministic: a case already run (a log in the output folder whose first line
 # is "case: <the same options>") is copied, not repeated. --table-only: tabulate the existing
 # logs of the sweeps, run nothing. Each run uses OMP_NUM_THREADS=T (default 2).
@@ -68,9 +69,9 @@ cases_of() {
     outside)
       echo "$base --outside free|$base --dh 12 --outside free|$base --dh 16 --outside free" ;;
     interpolate)
-      echo "$base --outside interpolate|$base --dh 12 --outside interpolate|$base --shift 0 \
---outside interpolate|$base --shift 0.5 --outside interpolate|$base --sides open --width 6 \
---outside interpolate|$base --sides open --width 8 --outside interpolate" ;;
+      local li="--outside interpolate --nl-tol 1e-2 --tol 1e-4"
+      echo "$base $li|$base --shift 0 $li|$base --shift 0.5 $li|$base --sides open --width 6 \
+$li|$base --sides open --width 8 $li|$base --dh 12 $li" ;;
     *) echo "run.sh: unknown sweep $1" >&2; exit 1 ;;
   esac
 }
