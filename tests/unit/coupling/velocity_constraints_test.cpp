@@ -465,6 +465,42 @@ TEST(VelocityConstraints, LineInterpolationIsAFixedPointWhereTheBlendDriftsToRig
   }
 }
 
+TEST(VelocityConstraints, LineInterpolationFallsBackToTheBlendBetweenTwoCloseParticles) {
+  // Two spheres 0.64 h apart (h = 1/16): some outside faces have no fluid element across them,
+  // or their probe face is constrained by the other sphere. Those keep (P28) exactly; the rest
+  // are interpolated; the face set and rules are those of (P28).
+  const std::vector<RigidSphere> ps{RigidSphere{{0.33, 0.5, 0.5}, 0.15, {1, 0, 0}, {0, 0, 2}},
+                                    RigidSphere{{0.67, 0.5, 0.5}, 0.15, {0, 1, 0}, {}}};
+  const LevelFlags fl = flags_of(fine(), ps);
+  const Velocity u = field(fine(), [](const Vec3& x) { return Vec3{0.2 * x.z, -0.1, 0.3}; });
+  ConstraintOptions blend;
+  blend.fluid_viscosity = 0.01;
+  ConstraintOptions li = blend;
+  li.outside_rule = tumble::coupling::OutsideRule::line_interpolation;
+  FaceConstraints cb, cl;
+  const ConstraintStats sb = build_face_constraints(fine(), fl, ps, &u, blend, cb);
+  const ConstraintStats sl = build_face_constraints(fine(), fl, ps, &u, li, cl);
+  check_faces(fine(), fl, ps, li, cl, sl);
+  ASSERT_EQ(cl.faces, cb.faces);
+  EXPECT_EQ(sl.distance_blended, sb.distance_blended);
+  std::int64_t same = 0;
+  for (std::size_t k = 0; k < cl.faces.size(); ++k) {
+    if (ps[0].signed_distance(fine().face_centre[cl.faces[k]]) < 0 ||
+        ps[1].signed_distance(fine().face_centre[cl.faces[k]]) < 0)
+      continue;
+    if (value(cl, k).x == value(cb, k).x && value(cl, k).y == value(cb, k).y &&
+        value(cl, k).z == value(cb, k).z)
+      ++same;
+  }
+  std::printf("%lld outside faces, %lld interpolated, %lld with the blend's value\n",
+              (long long)sl.distance_blended, (long long)sl.interpolated, (long long)same);
+  EXPECT_GT(sl.interpolated, 0);
+  EXPECT_LT(sl.interpolated, sl.distance_blended);
+  // The fallbacks carry the blend's value bit for bit (an interpolated face could coincide
+  // with it only by accident).
+  EXPECT_EQ(same, sl.distance_blended - sl.interpolated);
+}
+
 TEST(VelocityConstraints, FaceClaimedByTwoParticlesGoesToTheSmallerSignedDistance) {
   // Overlapping spheres (centre distance 0.3 < 0.18 + 0.2) with perpendicular velocities, fluid
   // at rest, Re_p < 1: every value is a positive multiple of its winner's U, so the winner is
