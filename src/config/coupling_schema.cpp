@@ -45,6 +45,10 @@ void finish_coupled_case(CaseParams& p) {
     fail("run.t_end", fmt::format("the end time {} s is shorter than one fluid step "
                                   "fluid.time.dt = {} s",
                                   p.run.t_end, f.time.dt));
+  if (!p.coupling.blend_outside && p.line_of("coupling.outside_rule") > 0)
+    fail("coupling.outside_rule",
+         "has no effect with coupling.blend_outside = false (the faces outside the particles "
+         "are then not constrained): remove one of the two keys");
   if (p.line_of("dem.fluid_density") > 0) {
     if (p.dem.fluid_density != f.density)
       fail("dem.fluid_density",

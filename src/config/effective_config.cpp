@@ -386,7 +386,8 @@ std::string effective_config_toml(const CaseParams& p) {
     w.kv("staircase_traction", name(p.coupling.staircase_traction));
     w.kv("blend_inside", boolean(p.coupling.blend_inside));
     w.kv("blend_outside", boolean(p.coupling.blend_outside));
-    w.kv("outside_rule", name(p.coupling.outside_rule));
+    // Only with blend_outside: the reader refuses the rule without it (coupling_schema.cpp).
+    if (p.coupling.blend_outside) w.kv("outside_rule", name(p.coupling.outside_rule));
     w.kv("bin_edge", num(p.coupling.bin_edge));
     w.kv("semi_implicit_drag", boolean(p.coupling.semi_implicit_drag));
   }

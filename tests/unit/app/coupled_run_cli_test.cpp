@@ -15,7 +15,8 @@
 ///  - a run continued from a checkpoint writes the same rows as the straight run, bit for bit,
 ///    and two identical runs write identical files;
 ///  - input errors (fluid step not a multiple of the DEM step, a differing dem.fluid_density,
-///    fluid.time.cfl, an unknown staircase_traction or outside_rule, a particle outside the
+///    fluid.time.cfl, an unknown staircase_traction or outside_rule, outside_rule with
+///    blend_outside = false, a particle outside the
 ///    mesh, a DEM checkpoint for a coupled case and a coupled checkpoint for a DEM or fluid-only
 ///    case) exit 2 naming file, line and key; outside_rule = "line_interpolation" is named by
 ///    check.
@@ -286,6 +287,22 @@ TEST(CoupledRunCli, BadInputExits2NamingFileLineAndKeyAndWritesNothing) {
   expect_refused("rule", rule, "check case.toml",
                  "case.toml:" + std::to_string(line_containing(rule, "outside_rule")) +
                      ": key 'coupling.outside_rule'");
+  const std::string unused = replace_once(
+      kCube, "loads = \"staircase\"\n",
+      "loads = \"staircase\"\nblend_outside = false\noutside_rule = \"exp_blend\"\n");
+  expect_refused("unused_rule", unused, "check case.toml",
+                 "case.toml:" + std::to_string(line_containing(unused, "outside_rule")) +
+                     ": key 'coupling.outside_rule': has no effect with coupling.blend_outside");
+  // blend_outside = false alone: the effective configuration leaves the rule out and checks.
+  const std::string no_outside = replace_once(kCube, "loads = \"staircase\"\n",
+                                              "loads = \"staircase\"\nblend_outside = false\n");
+  const std::string no_outside_dir = make_case("no_outside", no_outside);
+  const Result nr = tumble("run case.toml --threads 1", no_outside_dir);
+  ASSERT_EQ(nr.status, 0) << nr.err;
+  const std::string no_outside_effective = slurp(no_outside_dir + "/out/case.effective.toml");
+  EXPECT_EQ(no_outside_effective.find("outside_rule"), std::string::npos);
+  const Result nc = tumble("check out/case.effective.toml", no_outside_dir);
+  EXPECT_EQ(nc.status, 0) << nc.err;
   const std::string interpolated = replace_once(
       kCube, "loads = \"staircase\"\n", "loads = \"staircase\"\noutside_rule = \"line_interpolation\"\n");
   const Result li = tumble("check case.toml", make_case("line_interpolation", interpolated));
