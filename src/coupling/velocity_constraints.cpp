@@ -74,10 +74,10 @@ mesh::Index opposite_face(const mesh::MeshLevel& level, mesh::Index e, mesh::Ind
 /// The probe face f' of an outside face f of particle p for OutsideRule::line_interpolation
 /// (velocity_constraints.hpp), kNone when the face keeps the (P28) blend: no fluid element
 /// across f, f' constrained itself (`constrained`: the sorted constrained faces), or f' not
-/// farther from the surface than f.
+/// farther from the surface than f. `d_probe` gets f''s distance to the surface.
 mesh::Index probe_face(const mesh::MeshLevel& level, const LevelFlags& flags,
                        const std::vector<mesh::Index>& constrained, mesh::Index f, double d_f,
-                       const RigidSphere& p) {
+                       const RigidSphere& p, double& d_probe) {
   mesh::Index fluid = mesh::kNone;
   for (const mesh::Index e : level.face_elems[f]) {
     if (e != mesh::kNone && flags.flag[e] == 0) fluid = e;
@@ -86,7 +86,8 @@ mesh::Index probe_face(const mesh::MeshLevel& level, const LevelFlags& flags,
   const mesh::Index g = opposite_face(level, fluid, f);
   if (g == mesh::kNone || std::binary_search(constrained.begin(), constrained.end(), g))
     return mesh::kNone;
-  return p.signed_distance(level.face_centre[g]) > d_f ? g : mesh::kNone;
+  d_probe = p.signed_distance(level.face_centre[g]);
+  return d_probe > d_f ? g : mesh::kNone;
 }
 
 }  // namespace
@@ -176,15 +177,22 @@ ConstraintStats build_face_constraints(const mesh::MeshLevel& level, const Level
 
   // Probe faces of the outside faces under the line interpolation (kNone: the (P28) blend).
   std::vector<mesh::Index> probe;
+  std::vector<double> weight;  // d_f / d_f' of each interpolated face
   if (options.outside_rule == OutsideRule::line_interpolation) {
     probe.assign(nc, mesh::kNone);
+    weight.assign(nc, 0.0);
     std::int64_t interpolated = 0;
 #pragma omp parallel for schedule(static) reduction(+ : interpolated) if (n >= kParallelMin)
     for (std::ptrdiff_t k = 0; k < n; ++k) {
       if (rule[k] != Rule::kDistance) continue;
       const Claim& c = claims[k];
-      probe[k] = probe_face(level, flags, out.faces, c.face, c.dist, particles[c.particle]);
-      if (probe[k] != mesh::kNone) ++interpolated;
+      double d_probe = 0.0;
+      probe[k] =
+          probe_face(level, flags, out.faces, c.face, c.dist, particles[c.particle], d_probe);
+      if (probe[k] != mesh::kNone) {
+        weight[k] = c.dist / d_probe;
+        ++interpolated;
+      }
     }
     stats.interpolated = interpolated;
   }
@@ -203,7 +211,7 @@ ConstraintStats build_face_constraints(const mesh::MeshLevel& level, const Level
       const mesh::Index g = probe[k];  // line interpolation from the fluid face g beyond
       const core::Vec3 ug{(*u)[0][g], (*u)[1][g], (*u)[2][g]};
       const core::Vec3 wg = ug - p.rigid_velocity(level.face_centre[g]);
-      value = target + (c.dist / p.signed_distance(level.face_centre[g])) * wg;
+      value = target + weight[k] * wg;
     } else if (rule[k] == Rule::kDistance) {  // (P28), Luo et al. 2007
       const double diameter = 2.0 * p.radius;
       const double re_p = rho_over_mu * core::norm(p.velocity - uf) * diameter;
