@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs the main demonstration case and plots it. Called by `make demo` after the build:
-# a small ten Cate E4 settling run (cases/ten_cate_e4/case_demo.toml, 30 x 30 x 48 elements,
+# a small ten Cate E4 settling run (cases/ten_cate_e4/case_demo.toml, 32 x 32 x 48 elements,
 # a few minutes on 2 cores), its settling velocity and gap against the experiment as a PNG,
 # and the ParaView output.
 set -euo pipefail

@@ -13,9 +13,14 @@
 #                             (docs/performance.md; 60 x 60 x 96 would need a 5,400-element one)
 #     --loads L               lebedev (AP1) | staircase (AP2) (default staircase)
 #     --dt DT                 fluid step [s] on every mesh (default 0.005, the seed case's)
-#     --outside-rule R        [coupling] outside_rule: exp_blend (the seed's (P28), default) |
-#                             line_interpolation (docs/case-file.md); the run names get a suffix
-#                             _li for the latter
+#     --outside-rule R        [coupling] outside_rule: line_interpolation (the case file's,
+#                             default) | exp_blend (the seed's (P28)); docs/case-file.md. The run
+#                             names get the suffix _li or _p28
+#     --traction T            [coupling] staircase_traction (AP2 only): reaction (the case
+#                             file's, default) | residual | face_mean; the run names get the
+#                             suffix _residual or _face_mean for the latter two. The series of
+#                             docs/validation.md before 2026-12-24 ran with exp_blend and the
+#                             default traction of the time (face_mean, later residual)
 #     --t-end T               end time [s] (default 1.25: past the impact at ~1.1-1.2 s)
 #     --threads N             OpenMP threads per run (default 2)
 #
@@ -25,7 +30,7 @@
 # and OUT_DIR/series.md.
 set -euo pipefail
 
-usage() { echo "usage: run.sh BUILD_DIR OUT_DIR [--meshes LIST] [--loads L] [--dt DT] [--outside-rule R] [--t-end T] [--threads N]" >&2; exit 1; }
+usage() { echo "usage: run.sh BUILD_DIR OUT_DIR [--meshes LIST] [--loads L] [--dt DT] [--outside-rule R] [--traction T] [--t-end T] [--threads N]" >&2; exit 1; }
 [ $# -ge 2 ] || usage
 build_dir=$(cd "$1" && pwd)
 mkdir -p "$2"
@@ -36,7 +41,8 @@ loads=staircase
 dt=0.005
 t_end=1.25
 threads=2
-rule=exp_blend
+rule=line_interpolation
+traction=reaction
 while [ $# -gt 0 ]; do
   case "$1" in
     --meshes) meshes=$2; shift 2 ;;
@@ -44,15 +50,21 @@ while [ $# -gt 0 ]; do
     --dt) dt=$2; shift 2 ;;
     --t-end) t_end=$2; shift 2 ;;
     --outside-rule) rule=$2; shift 2 ;;
+    --traction) traction=$2; shift 2 ;;
     --threads) threads=$2; shift 2 ;;
     *) echo "run.sh: unknown option $1" >&2; usage ;;
   esac
 done
 case "$loads" in lebedev|staircase) ;; *) echo "run.sh: --loads lebedev|staircase" >&2; exit 1 ;; esac
 case "$rule" in
-  exp_blend) suffix="" ;;
+  exp_blend) suffix="_p28" ;;
   line_interpolation) suffix="_li" ;;
   *) echo "run.sh: --outside-rule exp_blend|line_interpolation" >&2; exit 1 ;;
+esac
+case "$traction" in
+  reaction) ;;
+  residual|face_mean) suffix="${suffix}_$traction" ;;
+  *) echo "run.sh: --traction reaction|residual|face_mean" >&2; exit 1 ;;
 esac
 exe="$build_dir/tumble"
 [ -x "$exe" ] || { echo "run.sh: $exe not built" >&2; exit 1; }
@@ -70,13 +82,16 @@ for n in $meshes; do
   esac
   name="${loads}_${n}${suffix}"
   toml="$out/$name.toml"
-  # The seed case with the mesh, step, loads, end time and the sphere file's absolute path
-  # replaced; the substitutions are checked below so that a changed case file fails loudly.
+  # The seed case with the mesh, step, loads, outside rule, traction, end time and the sphere
+  # file's absolute path replaced; the substitutions are checked below so that a changed case
+  # file fails loudly.
   sed -e "s|^cells = .*|cells = $cells|" -e "s|^refinements = .*|refinements = $ref|" \
-      -e "0,/^dt = .*/s|^dt = .*|dt = $dt|" -e "s|^loads = .*|loads = \"$loads\"\noutside_rule = \"$rule\"|" \
+      -e "0,/^dt = .*/s|^dt = .*|dt = $dt|" -e "s|^loads = .*|loads = \"$loads\"|" \
+      -e "s|^outside_rule = .*|outside_rule = \"$rule\"|" -e "s|^staircase_traction = .*|staircase_traction = \"$traction\"|" \
       -e "s|^t_end = .*|t_end = $t_end|" -e "s|^file = \"sphere.csv\"|file = \"$src/cases/ten_cate_e4/sphere.csv\"|" \
       -e "s|^frame_interval = .*|frame_interval = 0.5|" "$case_file" > "$toml"
-  for want in "cells = $cells" "refinements = $ref" "dt = $dt" "loads = \"$loads\"" "outside_rule = \"$rule\"" "t_end = $t_end" \
+  for want in "cells = $cells" "refinements = $ref" "dt = $dt" "loads = \"$loads\"" "outside_rule = \"$rule\"" \
+              "staircase_traction = \"$traction\"" "t_end = $t_end" \
               "file = \"$src/cases/ten_cate_e4/sphere.csv\""; do
     grep -qxF "$want" "$toml" || { echo "run.sh: could not set '$want' in $toml" >&2; exit 1; }
   done

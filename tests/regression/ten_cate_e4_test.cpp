@@ -2,21 +2,25 @@
 /// elements, d / h = 4.6, dt = 10 ms), run by `tumble run` to t = 1 s (past the peak, before
 /// the impact at ~1.2 s) with AP1 and with AP2 (shared/reference/ten_cate.md; validation runs
 /// in docs/validation.md, "ten Cate"):
-///  - AP1's peak settling velocity lies in the band that the mesh series of docs/validation.md
-///    gives for d / h = 4.6 (kAp1Low .. kAp1High);
-///  - AP2's peak agrees with AP1's within the band kAp2OverAp1Low .. High;
-///  - the sphere stays near the box axis (the set-up is symmetric about it);
-///  - AP2 with the reaction traction and the interpolated outside faces peaks within 4 % of
-///    Table II (kReactionBand).
+///  - with the case's settings (outside_rule = "line_interpolation", staircase_traction =
+///    "reaction"): AP1's peak settling velocity lies in the band the step and mesh series give
+///    for d / h = 4.6 (kAp1Low .. kAp1High), AP2's peak within kReactionBand of Table II, and
+///    the two agree within kAp2OverAp1Low .. High;
+///  - with the seed's rules (outside_rule = "exp_blend", i.e. (P28), and the residual
+///    traction, tumble's defaults): AP1 in the same band, AP2 / AP1 in kSeedAp2OverAp1Low .. High;
+///  - the sphere stays near the box axis (the set-up is symmetric about it).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "support/cli_run.hpp"
@@ -31,34 +35,59 @@ using tumble::test::slurp;
 constexpr double kTableII = 0.1222;
 
 /// Band of AP1's peak on the 32 x 32 x 48 mesh, relative to Table II. Measured (docs/validation.md,
-/// "ten Cate", E4): on this mesh +1.8 % with the test's 10 ms, -1.9 % with 5 ms, -3.0 % with
-/// 2.5 ms (the staggered step's error is first order in dt); over the meshes and steps run, AP1
-/// spans -8.1 % (40 x 40 x 64, 2.5 ms) .. +4.0 % (80 x 80 x 128, 5 ms), the peak moving by
-/// several per cent between meshes (the flagged body and AP1's sphere r* change with d / h); the
-/// seed paper's discrepancy was 8 %. The band [-6 %, +8 %] holds this mesh's step series with
-/// 3 % to spare below and 6 % above, and fails for a change of the method that moves the
-/// measured +1.8 % by more than the scatter of correct variants (steps, meshes) on this mesh.
+/// "ten Cate", E4): with the interpolated outside faces +4.5 % with the test's 10 ms, +2.6 % with
+/// 5 ms; with (P28) +1.8 % (10 ms), -1.9 % (5 ms), -3.0 % (2.5 ms) (the staggered step's error is
+/// first order in dt). Over the meshes and steps run AP1 spans -8.1 % (40 x 40 x 64, (P28),
+/// 2.5 ms) .. +6.3 % (64 x 64 x 96, interpolation), the peak moving by several per cent between
+/// meshes (the flagged body and AP1's sphere r* change with d / h); the seed paper's
+/// discrepancy was 8 %. The band [-6 %, +8 %] holds both rules' step series on this mesh with
+/// 3 % to spare below and 3.5 % above, and fails for a change of the method that moves the
+/// measured peaks by more than the scatter of correct variants (steps, meshes) on this mesh.
 constexpr double kAp1Low = 0.94, kAp1High = 1.08;
-/// AP2 / AP1 peak ratio band on this mesh. The two methods' loads differ by the discretisation:
-/// in the steady uniform stream at d / h = 8 AP1 is within 1.2 % of the discrete force on the
-/// body and AP2 with its default residual traction equals it (the face-mean traction is 9 %
-/// above it; tests/regression/sphere_stream_drag_test.cpp); in this transient run AP2 settles
-/// 5 % faster than AP1 (0.1304 vs 0.1242 m/s, h = R / 2.3; 7 % with the face-mean traction,
-/// 29 % with the element-mean tractions of an earlier AP2). The seed paper reports each method
-/// within 8 % of the experiment, so two correct implementations may differ by up to ~16 %.
-/// Asserted: 0.92 .. 1.16, the measured ratio 1.050 with 10 % to spare above and 12 % below.
-constexpr double kAp2OverAp1Low = 0.92, kAp2OverAp1High = 1.16;
+
+/// AP2 with the reaction traction (the reaction force of all constrained faces plus the inside
+/// rigid fluid's momentum change; docs/coupling.md) and the interpolation: measured on this mesh
+/// +0.05 % of Table II (0.12226 m/s), on 40 x 40 x 64 -2.9 %, at the seed's 80 x 80 x 128
+/// +0.93 %. The band +-4 % holds the three with 1 point to spare and fails if the flagged
+/// elements' momentum is dropped again (that is the residual traction: +7.1 % here).
+constexpr double kReactionBand = 0.04;
+
+/// AP2 (reaction) / AP1 with the interpolation. The two are independent estimates of the force
+/// on the same discrete body (the discrete reaction and the quadrature of the stress on the
+/// sphere r*): measured 0.958 on this mesh (0.960 with (P28)), 0.997 on 40 x 40 x 64 (AP1 there
+/// at 5 ms) and 0.981 at 80 x 80 x 128 (docs/validation.md, "AP2 with the reaction traction").
+/// Asserted 0.92 .. 1.06: 4 % to spare below this mesh's ratio and 6 % above the finer meshes'.
+constexpr double kAp2OverAp1Low = 0.92, kAp2OverAp1High = 1.06;
+
+/// AP2 / AP1 with the seed's rules ((P28), residual traction). In the steady uniform stream at
+/// d / h = 8 AP1 is within 1.2 % of the discrete force on the body and the residual traction
+/// equals it (tests/regression/sphere_stream_drag_test.cpp); in this transient run AP2 settles
+/// 5 % faster than AP1 (0.1304 vs 0.1242 m/s: the residual traction leaves out the momentum
+/// the constraints give the flagged elements' fluid, 15 % of the drag here; 7 % with the
+/// face-mean traction, 29 % with the element-mean tractions of an earlier AP2). The seed paper
+/// reports each method within 8 % of the experiment, so two correct implementations may differ
+/// by up to ~16 %. Asserted: 0.92 .. 1.16, the measured 1.050 with 10 % to spare above and 12 %
+/// below.
+constexpr double kSeedAp2OverAp1Low = 0.92, kSeedAp2OverAp1High = 1.16;
+
+/// The sphere's radius [m].
+constexpr double kRadius = 0.0075;
 
 struct Peak {
   double u_max = 0, t_max = 0, max_lateral = 0;
 };
 
-/// Runs the demonstration case with `loads` (and the further [coupling] keys `extra`, one per
-/// line) to t = 1 s and reads coupling.csv.
-Peak run_demo(const std::string& loads, const std::string& extra = "") {
-  const fs::path dir = fs::path(TUMBLE_TEST_TMP) /
-                       ("ten_cate_e4_" + loads + (extra.empty() ? "" : "_extra") + "_" +
-                        std::to_string(getpid()));
+/// The [coupling] choices of one run: loads, outside_rule and staircase_traction.
+struct Method {
+  std::string loads, outside_rule, traction;
+};
+
+/// Runs the demonstration case with the [coupling] keys of `m` to t = 1 s and reads
+/// coupling.csv.
+Peak run_demo(const Method& m) {
+  const fs::path dir = fs::path(TUMBLE_TEST_TMP) / ("ten_cate_e4_" + m.loads + "_" +
+                                                    m.outside_rule + "_" + m.traction + "_" +
+                                                    std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string src = std::string(TUMBLE_SOURCE_DIR) + "/cases/ten_cate_e4/";
@@ -66,7 +95,11 @@ Peak run_demo(const std::string& loads, const std::string& extra = "") {
   text = replace_once(text, "t_end = 1.4 ", "t_end = 1.0 ");
   text = replace_once(text, "frame_interval = 0.1 ", "frame_interval = 0.0 ");
   text = replace_once(text, "checkpoint_interval = 0.5 ", "checkpoint_interval = 0.0 ");
-  text = replace_once(text, "loads = \"lebedev\"", "loads = \"" + loads + "\"\n" + extra);
+  text = replace_once(text, "loads = \"lebedev\"", "loads = \"" + m.loads + "\"");
+  text = replace_once(text, "outside_rule = \"line_interpolation\"",
+                      "outside_rule = \"" + m.outside_rule + "\"");
+  text = replace_once(text, "staircase_traction = \"reaction\"",
+                      "staircase_traction = \"" + m.traction + "\"");
   text = replace_once(text, "file = \"sphere.csv\"", "file = \"" + src + "sphere.csv\"");
   std::ofstream(dir / "case.toml") << text;
   const tumble::test::CliResult r =
@@ -88,47 +121,44 @@ Peak run_demo(const std::string& loads, const std::string& extra = "") {
   return p;
 }
 
-TEST(TenCateE4, PeakVelocityInTheMeshSeriesBandAndAp1Ap2Agree) {
-  // The two runs are independent processes: run them side by side.
+/// Runs AP1 and AP2 with the outside rule and traction given; the two runs are independent
+/// processes and run side by side.
+std::pair<Peak, Peak> run_ap1_ap2(const std::string& rule, const std::string& traction) {
   Peak a, b;
-  std::thread ap2([&b] { b = run_demo("staircase"); });
-  a = run_demo("lebedev");
+  std::thread ap2([&] { b = run_demo({"staircase", rule, traction}); });
+  a = run_demo({"lebedev", rule, traction});
   ap2.join();
-  std::printf("32x32x48: u_max AP1 %.5f m/s (%.4f of Table II) at t = %.3f s, AP2 %.5f m/s "
-              "(%.4f) at t = %.3f s; AP2 / AP1 = %.4f; lateral drift %.2e / %.2e m\n",
-              a.u_max, a.u_max / kTableII, a.t_max, b.u_max, b.u_max / kTableII, b.t_max,
-              b.u_max / a.u_max, a.max_lateral, b.max_lateral);
+  std::printf("32x32x48, %s, %s: u_max AP1 %.5f m/s (%.4f of Table II) at t = %.3f s, AP2 %.5f "
+              "m/s (%.4f) at t = %.3f s; AP2 / AP1 = %.4f; lateral drift %.2e / %.2e m\n",
+              rule.c_str(), traction.c_str(), a.u_max, a.u_max / kTableII, a.t_max, b.u_max,
+              b.u_max / kTableII, b.t_max, b.u_max / a.u_max, a.max_lateral, b.max_lateral);
+  return {a, b};
+}
+
+TEST(TenCateE4, CaseSettingsPeakVelocityNearTableIIAndAp1Ap2Agree) {
+  const auto [a, b] = run_ap1_ap2("line_interpolation", "reaction");
   EXPECT_GT(a.u_max, kAp1Low * kTableII);
   EXPECT_LT(a.u_max, kAp1High * kTableII);
+  EXPECT_NEAR(b.u_max / kTableII, 1.0, kReactionBand);
   EXPECT_GT(b.u_max / a.u_max, kAp2OverAp1Low);
   EXPECT_LT(b.u_max / a.u_max, kAp2OverAp1High);
   // The set-up is symmetric about the box axis. AP1 drifts sideways along the diagonal (x and y
-  // alike), 2.0e-4 m (2.7 % of R) over the second of settling; its loads are mirror-symmetric
-  // for a mirror-symmetric field (hydrodynamic_loads_test), and the source is not found
-  // (docs/coupling.md); AP2 stays on the axis (2e-11 m). A
-  // lateral instability of the coupling would move it by a radius.
-  EXPECT_LT(a.max_lateral, 0.05 * 0.0075);
-  EXPECT_LT(b.max_lateral, 1e-3 * 0.0075);
+  // alike; 2.7e-4 m = 3.6 % of R with the interpolation, 2.0e-4 m with (P28), over the second
+  // of settling); its loads are mirror-symmetric for a mirror-symmetric field
+  // (hydrodynamic_loads_test), and the source is not found (docs/coupling.md); AP2 stays on the
+  // axis (2e-11 m). A lateral instability of the coupling would move it by a radius.
+  EXPECT_LT(a.max_lateral, 0.05 * kRadius);
+  EXPECT_LT(b.max_lateral, 1e-3 * kRadius);
 }
 
-/// AP2 with staircase_traction = "reaction" and outside_rule = "line_interpolation" (the
-/// reaction force of all constrained faces plus the inside rigid fluid's momentum change;
-/// docs/coupling.md): measured on this mesh +0.05 % of Table II (0.12226 m/s), on 40 x 40 x 64
-/// -2.9 %; AP1 with the same outside rule spans -2.6 .. +6.3 % over four meshes. The band
-/// +-4 % holds both reaction runs with 1 point to spare and fails if the flagged elements'
-/// momentum is dropped again (that is the residual traction: +7.1 % here).
-constexpr double kReactionBand = 0.04;
-
-TEST(TenCateE4, ReactionTractionWithTheInterpolatedOutsideFacesNearTableII) {
-  const Peak p = run_demo("staircase",
-                          "staircase_traction = \"reaction\"\noutside_rule = "
-                          "\"line_interpolation\"\n");
-  std::printf("32x32x48, AP2 reaction + line interpolation: u_max %.5f m/s (%.4f of Table II) "
-              "at t = %.3f s; lateral drift %.2e m\n",
-              p.u_max, p.u_max / kTableII, p.t_max, p.max_lateral);
-  EXPECT_NEAR(p.u_max / kTableII, 1.0, kReactionBand);
-  // On the axis as AP2 with the residual traction (1.7e-11 m measured).
-  EXPECT_LT(p.max_lateral, 1e-3 * 0.0075);
+TEST(TenCateE4, SeedRulesPeakVelocityInTheBandAndAp1Ap2Agree) {
+  const auto [a, b] = run_ap1_ap2("exp_blend", "residual");
+  EXPECT_GT(a.u_max, kAp1Low * kTableII);
+  EXPECT_LT(a.u_max, kAp1High * kTableII);
+  EXPECT_GT(b.u_max / a.u_max, kSeedAp2OverAp1Low);
+  EXPECT_LT(b.u_max / a.u_max, kSeedAp2OverAp1High);
+  EXPECT_LT(a.max_lateral, 0.05 * kRadius);
+  EXPECT_LT(b.max_lateral, 1e-3 * kRadius);
 }
 
 }  // namespace
