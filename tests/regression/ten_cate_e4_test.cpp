@@ -145,8 +145,10 @@ TEST(TenCateE4, CaseSettingsPeakVelocityNearTableIIAndAp1Ap2Agree) {
   // The set-up is symmetric about the box axis. AP1 drifts sideways along the diagonal (x and y
   // alike; 2.7e-4 m = 3.6 % of R with the interpolation, 2.0e-4 m with (P28), over the second
   // of settling); its loads are mirror-symmetric for a mirror-symmetric field
-  // (hydrodynamic_loads_test), and the source is not found (docs/coupling.md); AP2 stays on the
-  // axis (2e-11 m). A lateral instability of the coupling would move it by a radius.
+  // (hydrodynamic_loads_test), but once round-off moves the sphere off the mesh planes through
+  // its centre the rule points on them sample one side and the lateral load jumps to 1e-3 of
+  // the drag (docs/coupling.md); AP2 stays on the axis (2e-11 m). A lateral instability of the
+  // coupling would move it by a radius.
   EXPECT_LT(a.max_lateral, 0.05 * kRadius);
   EXPECT_LT(b.max_lateral, 1e-3 * kRadius);
 }
