@@ -104,7 +104,7 @@ coupling::CouplingSettings coupling_settings(const config::CouplingParams& c) {
   return s;
 }
 
-CoupledStepper::CoupledStepper(const config::CaseParams& params) : params_(params), fluid_(params) {
+CoupledStepper::CoupledStepper(const config::CaseParams& params) : Stepper(params), fluid_(params) {
   dem_ = std::make_unique<dem::DemSystem>(params.dem, dem::make_initial_particles(params));
   bounding_box(fluid_.hierarchy.finest(), mesh_lo_, mesh_hi_);
   check_particles_in_mesh(params, dem_->particles(), mesh_lo_, mesh_hi_);
@@ -145,30 +145,6 @@ RunState CoupledStepper::state() const {
   s.fluid_case = &fluid_.fluid_case;
   s.probes = fluid_.probes.get();
   return s;
-}
-
-void CoupledStepper::save(io::Checkpoint& c) const {
-  c.dem = dem_->save_state();
-  c.fluid = fluid_checkpoint(*fluid_.ns);
-  c.fluid_stepping = fluid_time_stepping(params_);
-  const coupling::ConstraintMotion& m = coupled_->last_constraint_motion();
-  c.coupling = io::CouplingCheckpoint{m.velocity, m.omega};
-}
-
-void CoupledStepper::restore(const io::Checkpoint& c, const std::string& file) {
-  if (const std::string why = dem_->check_compatible(*c.dem); !why.empty())
-    throw core::InputError(
-        file, 0, "",
-        fmt::format("checkpoint does not fit the case '{}': {}", params_.source_file, why));
-  restore_fluid(*fluid_.ns, c, file, params_);
-  try {
-    dem_->restore_state(*c.dem);
-    coupling::ConstraintMotion m;
-    if (c.coupling) m = {c.coupling->constraint_velocity, c.coupling->constraint_omega};
-    coupled_->restore_constraint_motion(std::move(m));
-  } catch (const core::Error& e) {
-    throw core::InputError(file, 0, "", std::string("invalid checkpoint: ") + e.what());
-  }
 }
 
 void CoupledStepper::announce(const std::string& out_dir) const {

@@ -30,18 +30,23 @@ class CoupledStepper final : public Stepper {
   explicit CoupledStepper(const config::CaseParams& params);
 
   const char* kind() const override { return "coupled"; }
+  /// fluid.time.dt (the DEM sub-cycles within it).
   double dt() const override { return params_.fluid->time.dt; }
+  /// One CoupledSystem::step; the fluid's checks plus particles leaving the domain or mesh.
   StepOutcome advance(double h, double t_end) override;
   RunState state() const override;
-  void save(io::Checkpoint& c) const override;
-  void restore(const io::Checkpoint& c, const std::string& file) override;
+  /// Particles, walls, fluid mesh and material, both steps, the load method; the solver trees.
   void announce(const std::string& out_dir) const override;
+  /// Fluid iterations and divergence, the largest particle speed and the contacts.
   std::string progress(const StepOutcome& last) const override;
+  /// Seconds per step, the coupling's share of it and the solver effort per step.
   std::string summary(long steps, double wall) const override;
+  /// Flags, constraints, the fluid's phases, loads and DEM.
   void add_timings(core::PhaseTimers& timers) const override;
 
  private:
-  const config::CaseParams& params_;
+  Parts parts() override { return {dem_.get(), fluid_.ns.get(), coupled_.get()}; }
+
   FluidModel fluid_;
   std::unique_ptr<dem::DemSystem> dem_;
   std::unique_ptr<coupling::CoupledSystem> coupled_;

@@ -12,7 +12,7 @@
 namespace tumble::app {
 
 DemStepper::DemStepper(const config::CaseParams& params)
-    : params_(params), system_(params.dem, dem::make_initial_particles(params)) {}
+    : Stepper(params), system_(params.dem, dem::make_initial_particles(params)) {}
 
 StepOutcome DemStepper::advance(double /*h: always dem.dt*/, double t_end) {
   system_.step();
@@ -30,20 +30,6 @@ RunState DemStepper::state() const {
   RunState s;
   s.dem = &system_;
   return s;
-}
-
-void DemStepper::save(io::Checkpoint& c) const { c.dem = system_.save_state(); }
-
-void DemStepper::restore(const io::Checkpoint& c, const std::string& file) {
-  if (const std::string why = system_.check_compatible(*c.dem); !why.empty())
-    throw core::InputError(
-        file, 0, "",
-        fmt::format("checkpoint does not fit the case '{}': {}", params_.source_file, why));
-  try {
-    system_.restore_state(*c.dem);
-  } catch (const core::Error& e) {
-    throw core::InputError(file, 0, "", std::string("invalid checkpoint: ") + e.what());
-  }
 }
 
 void DemStepper::announce(const std::string& out_dir) const {

@@ -14,18 +14,23 @@ class DemStepper final : public Stepper {
   explicit DemStepper(const config::CaseParams& params);
 
   const char* kind() const override { return "dem"; }
+  /// dem.dt: every step is one DEM step.
   double dt() const override { return system_.dt(); }
+  /// One DEM step; diverged on a non-finite particle state, left_domain outside dem.domain.
   StepOutcome advance(double h, double t_end) override;
   RunState state() const override;
-  void save(io::Checkpoint& c) const override;
-  void restore(const io::Checkpoint& c, const std::string& file) override;
+  /// Particles, wall surfaces, dt, t_end and threads.
   void announce(const std::string& out_dir) const override;
+  /// Contacts, largest overlap / d and list rebuilds.
   std::string progress(const StepOutcome& last) const override;
+  /// Nanoseconds per particle-step and list rebuilds.
   std::string summary(long steps, double wall) const override;
+  /// The DemSystem's own phases (contacts, integration, neighbour lists).
   void add_timings(core::PhaseTimers& timers) const override;
 
  private:
-  const config::CaseParams& params_;
+  Parts parts() override { return {&system_, nullptr, nullptr}; }
+
   dem::DemSystem system_;
 };
 

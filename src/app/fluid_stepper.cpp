@@ -46,7 +46,7 @@ void FluidModel::make_solver() {
   ns = std::make_unique<fluid::NavierStokes>(hierarchy, fluid_case.setup);
 }
 
-FluidStepper::FluidStepper(const config::CaseParams& params) : params_(params), fluid_(params) {
+FluidStepper::FluidStepper(const config::CaseParams& params) : Stepper(params), fluid_(params) {
   fluid_.make_solver();
 }
 
@@ -81,15 +81,6 @@ RunState FluidStepper::state() const {
   s.fluid_case = &fluid_.fluid_case;
   s.probes = fluid_.probes.get();
   return s;
-}
-
-void FluidStepper::save(io::Checkpoint& c) const {
-  c.fluid = fluid_checkpoint(*fluid_.ns);
-  c.fluid_stepping = fluid_time_stepping(params_);
-}
-
-void FluidStepper::restore(const io::Checkpoint& c, const std::string& file) {
-  restore_fluid(*fluid_.ns, c, file, params_);
 }
 
 void FluidStepper::announce(const std::string& out_dir) const {

@@ -55,21 +55,27 @@ class FluidStepper final : public Stepper {
   explicit FluidStepper(const config::CaseParams& params);
 
   const char* kind() const override { return "fluid"; }
+  /// fluid.time.dt, uniform unless fluid.time.cfl limits it.
   double dt() const override { return params_.fluid->time.dt; }
   bool uniform() const override { return !params_.fluid->time.cfl; }
   bool shortens_last_step() const override { return true; }
+  /// min(dt, the CFL step) with fluid.time.cfl, else dt.
   double next_step_size() const override;
+  /// One macro step; diverged, not_converged and steady (fluid.time.steady_tol) as checked.
   StepOutcome advance(double h, double t_end) override;
   RunState state() const override;
-  void save(io::Checkpoint& c) const override;
-  void restore(const io::Checkpoint& c, const std::string& file) override;
+  /// Levels, finest mesh, material, time scheme and step; the solver trees.
   void announce(const std::string& out_dir) const override;
+  /// Step size, nonlinear / multigrid / pressure iterations and the divergence.
   std::string progress(const StepOutcome& last) const override;
+  /// Seconds per step and the solver effort per step.
   std::string summary(long steps, double wall) const override;
+  /// Assembly, momentum and pressure solves, projection update and the rest of the step.
   void add_timings(core::PhaseTimers& timers) const override;
 
  private:
-  const config::CaseParams& params_;
+  Parts parts() override { return {nullptr, fluid_.ns.get(), nullptr}; }
+
   FluidModel fluid_;
   SolverEffort effort_;
   double step_seconds_ = 0;

@@ -27,6 +27,10 @@ namespace tumble::coupling {
 class CoupledSystem;
 }
 
+namespace tumble::config {
+struct CaseParams;
+}
+
 namespace tumble::app {
 
 struct FluidCase;
@@ -70,11 +74,13 @@ class Stepper {
   virtual StepOutcome advance(double h, double t_end) = 0;
 
   virtual RunState state() const = 0;
-  /// The state into `c` (its dem / fluid / coupling parts; the loop fills the rest).
-  virtual void save(io::Checkpoint& c) const = 0;
-  /// The state from a checkpoint read from `file` (kind checked by the loop). Throws
-  /// core::InputError(file, ...) naming the mismatch with the case or the invalid content.
-  virtual void restore(const io::Checkpoint& c, const std::string& file) = 0;
+  /// The state into `c`: the /dem, /fluid with /time_stepping and /coupling parts of the parts
+  /// the stepper has (state()); the loop fills the rest. Written once for all steppers.
+  void save(io::Checkpoint& c) const;
+  /// The state from a checkpoint read from `file` (kind checked by the loop) into the parts
+  /// the stepper has, each checked against the case first. Throws core::InputError(file, ...)
+  /// naming the mismatch with the case or the invalid content.
+  void restore(const io::Checkpoint& c, const std::string& file);
 
   /// Log lines at start-up (case, sizes, steps, threads); `out_dir` for the user.
   virtual void announce(const std::string& out_dir) const = 0;
@@ -84,6 +90,19 @@ class Stepper {
   virtual std::string summary(long steps, double wall) const = 0;
   /// Adds the stepper's own phase timings (fluid assembly, DEM, ...) to `timers`.
   virtual void add_timings(core::PhaseTimers& timers) const = 0;
+
+ protected:
+  explicit Stepper(const config::CaseParams& params) : params_(params) {}
+
+  /// The parts of the state a stepper advances, mutable (null where it has none).
+  struct Parts {
+    dem::DemSystem* dem = nullptr;
+    fluid::NavierStokes* fluid = nullptr;
+    coupling::CoupledSystem* coupling = nullptr;
+  };
+  virtual Parts parts() = 0;
+
+  const config::CaseParams& params_;
 };
 
 }  // namespace tumble::app

@@ -3,6 +3,7 @@
 /// OpenMP loops give results bitwise independent of the thread count.
 #include "dem/gear_integrator.hpp"
 
+#include <array>
 #include <cstddef>
 
 #include "core/error.hpp"
@@ -45,14 +46,32 @@ void check_order(int k, const char* which) {
   }
 }
 
+/// Pointers to the first M arrays of `w` (the scaled derivatives a kernel of order K uses).
+template <int M, std::size_t N>
+std::array<Vec3*, M> columns(std::array<std::vector<Vec3>, N>& w) {
+  std::array<Vec3*, M> out;
+  for (int j = 0; j < M; ++j) out[j] = w[j].data();
+  return out;
+}
+
+/// The Taylor (Pascal-triangle) shift of the scaled derivatives d[first..K] by one step,
+/// stored for particle i: out[j - first][i] = sum_{m = j..K} binomial(m, j) d[m].
+template <int K>
+inline void store_shifted(const Vec3 (&d)[K + 1], int first, Vec3* const* out, std::ptrdiff_t i) {
+  for (int j = first; j <= K; ++j) {
+    Vec3 p = d[j];
+    for (int m = j + 1; m <= K; ++m) p += binomial(m, j) * d[m];
+    out[j - first][i] = p;
+  }
+}
+
 /// Translation predictor, order K: r_2..r_K in r[0..K-2]; X and U in the ParticleSet.
 template <int K>
 void predict_translation(ParticleSet& ps, std::array<std::vector<Vec3>, 4>& r, double dt) {
   const auto n = static_cast<std::ptrdiff_t>(ps.size());
   Vec3* x = ps.position.data();
   Vec3* v = ps.velocity.data();
-  Vec3* rr[K - 1];
-  for (int j = 0; j < K - 1; ++j) rr[j] = r[j].data();
+  const auto rr = columns<K - 1>(r);
   const double inv_dt = 1.0 / dt;
 #pragma omp parallel for schedule(static) if (n >= kParallelMin)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
@@ -66,11 +85,7 @@ void predict_translation(ParticleSet& ps, std::array<std::vector<Vec3>, 4>& r, d
     }
     x[i] += dx;
     v[i] += inv_dt * dv;
-    for (int j = 2; j <= K; ++j) {
-      Vec3 p = d[j];
-      for (int m = j + 1; m <= K; ++m) p += binomial(m, j) * d[m];
-      rr[j - 2][i] = p;
-    }
+    store_shifted<K>(d, 2, rr.data(), i);
   }
 }
 
@@ -80,8 +95,7 @@ void correct_translation(ParticleSet& ps, std::array<std::vector<Vec3>, 4>& r, d
   const auto n = static_cast<std::ptrdiff_t>(ps.size());
   Vec3* x = ps.position.data();
   Vec3* v = ps.velocity.data();
-  Vec3* rr[K - 1];
-  for (int j = 0; j < K - 1; ++j) rr[j] = r[j].data();
+  const auto rr = columns<K - 1>(r);
   const double half_dt2 = 0.5 * dt * dt;
   const double cx = c[0];
   const double cv = c[1] / dt;
@@ -101,8 +115,7 @@ template <int K>
 void predict_rotation(ParticleSet& ps, std::array<std::vector<Vec3>, 5>& w) {
   const auto n = static_cast<std::ptrdiff_t>(ps.size());
   Vec3* om = ps.omega.data();
-  Vec3* ww[K];
-  for (int j = 0; j < K; ++j) ww[j] = w[j].data();
+  const auto ww = columns<K>(w);
 #pragma omp parallel for schedule(static) if (n >= kParallelMin)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     Vec3 d[K + 1];  // d[m] = w_m for m >= 1
@@ -110,11 +123,7 @@ void predict_rotation(ParticleSet& ps, std::array<std::vector<Vec3>, 5>& w) {
     Vec3 dom{};
     for (int m = 1; m <= K; ++m) dom += d[m];
     om[i] += dom;
-    for (int j = 1; j <= K; ++j) {
-      Vec3 p = d[j];
-      for (int m = j + 1; m <= K; ++m) p += binomial(m, j) * d[m];
-      ww[j - 1][i] = p;
-    }
+    store_shifted<K>(d, 1, ww.data(), i);
   }
 }
 
@@ -123,8 +132,7 @@ void correct_rotation(ParticleSet& ps, std::array<std::vector<Vec3>, 5>& w, doub
                       const double* l) {
   const auto n = static_cast<std::ptrdiff_t>(ps.size());
   Vec3* om = ps.omega.data();
-  Vec3* ww[K];
-  for (int j = 0; j < K; ++j) ww[j] = w[j].data();
+  const auto ww = columns<K>(w);
 #pragma omp parallel for schedule(static) if (n >= kParallelMin)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const Vec3 w1 = dt * angular_acceleration(ps, static_cast<std::size_t>(i));
@@ -318,13 +326,7 @@ void GearIntegrator::restore_state(const IntegratorState& s, std::size_t n) {
   if (!(s.dt > 0)) throw core::Error("Gear integrator: restored state has no time step");
   // Validate everything before changing anything.
   auto get = [&](const std::string& name) -> const std::vector<Vec3>& {
-    const IntegratorArray* a = s.find(name);
-    if (!a) throw core::Error("Gear integrator: restored state lacks '" + name + "'");
-    if (a->values.size() != n)
-      throw core::Error("Gear integrator: restored '" + name + "' has " +
-                        std::to_string(a->values.size()) + " entries, expected " +
-                        std::to_string(n));
-    return a->values;
+    return s.values(name, n, "Gear integrator");
   };
   for (int j = 0; j < kt_ - 1; ++j) get("translation_" + std::to_string(j + 2));
   for (int j = 0; j < kr_; ++j) get("rotation_" + std::to_string(j + 1));

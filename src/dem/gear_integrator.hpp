@@ -54,7 +54,9 @@ class GearIntegrator final : public TimeIntegrator {
   void resize(std::size_t n) override;
   /// r_2 = dt^2/2 a(0), w_1 = dt alpha(0) from the current loads; higher derivatives zero.
   void start(ParticleSet& ps, double dt, const BodyForce& body) override;
+  /// The Pascal-triangle predictor (1) of the header comment.
   void predict(ParticleSet& ps, double dt) override;
+  /// The corrector (3) with the loads at the predicted state.
   void correct(ParticleSet& ps, double dt, const BodyForce& body) override;
   std::string describe() const override;
   /// Arrays "translation_2".."translation_k_t" (r_j) and "rotation_1".."rotation_k_r" (w_j),

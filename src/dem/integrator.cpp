@@ -1,4 +1,5 @@
-/// make_integrator: the one place that maps config::IntegratorParams to an integrator.
+/// make_integrator: the one place that maps config::IntegratorParams to an integrator; the
+/// checked array lookup of a restored IntegratorState.
 #include "dem/integrator.hpp"
 
 #include "core/error.hpp"
@@ -6,6 +7,16 @@
 #include "dem/velocity_verlet.hpp"
 
 namespace tumble::dem {
+
+const std::vector<Vec3>& IntegratorState::values(const std::string& name, std::size_t n,
+                                                 const std::string& who) const {
+  const IntegratorArray* a = find(name);
+  if (!a) throw core::Error(who + ": restored state lacks '" + name + "'");
+  if (a->values.size() != n)
+    throw core::Error(who + ": restored '" + name + "' has " + std::to_string(a->values.size()) +
+                      " entries, expected " + std::to_string(n));
+  return a->values;
+}
 
 std::unique_ptr<TimeIntegrator> make_integrator(const config::IntegratorParams& p) {
   switch (p.kind) {

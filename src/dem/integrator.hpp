@@ -78,6 +78,10 @@ struct IntegratorState {
       if (a.name == name) return &a;
     return nullptr;
   }
+  /// The values of the array called `name`, which must have n entries; otherwise throws
+  /// core::Error("<who>: restored state lacks / has ... entries").
+  const std::vector<Vec3>& values(const std::string& name, std::size_t n,
+                                  const std::string& who) const;
 };
 
 class TimeIntegrator {

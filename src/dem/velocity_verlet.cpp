@@ -90,13 +90,7 @@ void VelocityVerlet::restore_state(const IntegratorState& s, std::size_t n) {
   if (s.kind != config::IntegratorKind::velocity_verlet)
     throw core::Error("velocity Verlet: cannot restore the state of another integrator kind");
   auto get = [&](const std::string& name) -> const std::vector<Vec3>& {
-    const IntegratorArray* a = s.find(name);
-    if (!a) throw core::Error("velocity Verlet: restored state lacks '" + name + "'");
-    if (a->values.size() != n)
-      throw core::Error("velocity Verlet: restored '" + name + "' has " +
-                        std::to_string(a->values.size()) + " entries, expected " +
-                        std::to_string(n));
-    return a->values;
+    return s.values(name, n, "velocity Verlet");
   };
   const std::vector<Vec3>& a = get("acceleration");
   const std::vector<Vec3>& al = get("angular_acceleration");

@@ -25,8 +25,11 @@ class VelocityVerlet final : public TimeIntegrator {
  public:
   /// Appended particles get a = alpha = 0 until their first correct().
   void resize(std::size_t n) override;
+  /// a, alpha from the current loads.
   void start(ParticleSet& ps, double dt, const BodyForce& body) override;
+  /// The first half kick and the drift (header comment).
   void predict(ParticleSet& ps, double dt) override;
+  /// New a, alpha from the loads and the second half kick.
   void correct(ParticleSet& ps, double dt, const BodyForce& body) override;
   std::string describe() const override;
   /// Arrays "acceleration" (a) and "angular_acceleration" (alpha).

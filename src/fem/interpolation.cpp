@@ -22,6 +22,17 @@ double ordered_sum(const std::vector<double>& v) {
   return s;
 }
 
+/// Sum over the elements of element_part(cache, e), each element's part computed in parallel
+/// and summed in element order (so the result does not depend on the thread count).
+template <class ElementPart>
+double element_integral(const mesh::MeshLevel& m, int gauss, bool gradients,
+                        ElementPart element_part) {
+  std::vector<double> part(m.num_elements());
+  for_each_element(m, gauss, gradients,
+                   [&](ElementScratch& st, Index e) { part[e] = element_part(st.cache, e); });
+  return ordered_sum(part);
+}
+
 }  // namespace
 
 linalg::Vector interpolate_q1t(const mesh::MeshLevel& m, const ScalarFunction& u) {
@@ -56,9 +67,7 @@ linalg::Vector interpolate_q0(const mesh::MeshLevel& m, const ScalarFunction& p)
 
 double l2_error_q1t(const mesh::MeshLevel& m, const linalg::Vector& uh, const ScalarFunction& u) {
   check_size(uh, m.num_faces(), "l2_error_q1t");
-  std::vector<double> part(m.num_elements());
-  for_each_element(m, kErrorGauss, false, [&](ElementScratch& st, Index e) {
-    const ElementCache& c = st.cache;
+  return std::sqrt(element_integral(m, kErrorGauss, false, [&](const ElementCache& c, Index e) {
     const auto& faces = m.elem_faces[e];
     double s = 0.0;
     for (int q = 0; q < c.size(); ++q) {
@@ -66,17 +75,14 @@ double l2_error_q1t(const mesh::MeshLevel& m, const linalg::Vector& uh, const Sc
       for (int i = 0; i < 6; ++i) v += uh[faces[i]] * c.phi(q)[i];
       s += c.jxw(q) * v * v;
     }
-    part[e] = s;
-  });
-  return std::sqrt(ordered_sum(part));
+    return s;
+  }));
 }
 
 double h1_error_q1t(const mesh::MeshLevel& m, const linalg::Vector& uh,
                     const VectorFunction& grad_u) {
   check_size(uh, m.num_faces(), "h1_error_q1t");
-  std::vector<double> part(m.num_elements());
-  for_each_element(m, kErrorGauss, true, [&](ElementScratch& st, Index e) {
-    const ElementCache& c = st.cache;
+  return std::sqrt(element_integral(m, kErrorGauss, true, [&](const ElementCache& c, Index e) {
     const auto& faces = m.elem_faces[e];
     double s = 0.0;
     for (int q = 0; q < c.size(); ++q) {
@@ -84,38 +90,31 @@ double h1_error_q1t(const mesh::MeshLevel& m, const linalg::Vector& uh,
       for (int i = 0; i < 6; ++i) g += uh[faces[i]] * c.grad(q)[i];
       s += c.jxw(q) * core::dot(g, g);
     }
-    part[e] = s;
-  });
-  return std::sqrt(ordered_sum(part));
+    return s;
+  }));
 }
 
 double l2_error_q0(const mesh::MeshLevel& m, const linalg::Vector& ph, const ScalarFunction& p) {
   check_size(ph, m.num_elements(), "l2_error_q0");
-  std::vector<double> part(m.num_elements());
-  for_each_element(m, kErrorGauss, false, [&](ElementScratch& st, Index e) {
-    const ElementCache& c = st.cache;
+  return std::sqrt(element_integral(m, kErrorGauss, false, [&](const ElementCache& c, Index e) {
     double s = 0.0;
     for (int q = 0; q < c.size(); ++q) {
       const double v = ph[e] - p(c.x(q));
       s += c.jxw(q) * v * v;
     }
-    part[e] = s;
-  });
-  return std::sqrt(ordered_sum(part));
+    return s;
+  }));
 }
 
 double integral_q1t(const mesh::MeshLevel& m, const linalg::Vector& uh) {
   check_size(uh, m.num_faces(), "integral_q1t");
-  std::vector<double> part(m.num_elements());
-  for_each_element(m, kLumpedGauss, false, [&](ElementScratch& st, Index e) {
-    const ElementCache& c = st.cache;
+  return element_integral(m, kLumpedGauss, false, [&](const ElementCache& c, Index e) {
     const auto& faces = m.elem_faces[e];
     double s = 0.0;
     for (int q = 0; q < c.size(); ++q)
       for (int i = 0; i < 6; ++i) s += c.jxw(q) * uh[faces[i]] * c.phi(q)[i];
-    part[e] = s;
+    return s;
   });
-  return ordered_sum(part);
 }
 
 }  // namespace tumble::fem

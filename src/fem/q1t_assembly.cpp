@@ -69,32 +69,31 @@ std::array<Vec3, 6> element_divergence(const ElementCache& c) {
     for (int i = 0; i < 6; ++i) d[i] += c.jxw(q) * c.grad(q)[i];
   return d;
 }
-}  // namespace
 
-void assemble_gradient(const LevelStructure& s, std::array<CsrMatrix, 3>& b) {
-  for (auto& bc : b) reset_matrix(bc, s.face_elem);
-  const CsrPattern& p = *s.face_elem;
+/// The entries -int_T dphi_i/dx_c of B (rows faces, columns elements; by_element false) or of
+/// B^T (rows elements, columns faces), component c in m[c].
+void assemble_divergence_entries(const LevelStructure& s, std::array<CsrMatrix, 3>& m,
+                                 bool by_element) {
+  const std::shared_ptr<const CsrPattern>& pattern = by_element ? s.elem_face : s.face_elem;
+  for (auto& mc : m) reset_matrix(mc, pattern);
+  const CsrPattern& p = *pattern;
   assemble_elements(s, kDivergenceGauss, true, [&](ElementScratch& st, Index e) {
     const std::array<Vec3, 6> d = element_divergence(st.cache);
     const auto& faces = s.mesh->elem_faces[e];
     for (int i = 0; i < 6; ++i) {
-      const std::int64_t k = find_in_row(p, faces[i], e);
-      for (int c = 0; c < 3; ++c) b[c].values()[k] = -d[i][c];
+      const std::int64_t k = by_element ? find_in_row(p, e, faces[i]) : find_in_row(p, faces[i], e);
+      for (int c = 0; c < 3; ++c) m[c].values()[k] = -d[i][c];
     }
   });
 }
+}  // namespace
+
+void assemble_gradient(const LevelStructure& s, std::array<CsrMatrix, 3>& b) {
+  assemble_divergence_entries(s, b, false);
+}
 
 void assemble_divergence(const LevelStructure& s, std::array<CsrMatrix, 3>& bt) {
-  for (auto& bc : bt) reset_matrix(bc, s.elem_face);
-  const CsrPattern& p = *s.elem_face;
-  assemble_elements(s, kDivergenceGauss, true, [&](ElementScratch& st, Index e) {
-    const std::array<Vec3, 6> d = element_divergence(st.cache);
-    const auto& faces = s.mesh->elem_faces[e];
-    for (int i = 0; i < 6; ++i) {
-      const std::int64_t k = find_in_row(p, e, faces[i]);
-      for (int c = 0; c < 3; ++c) bt[c].values()[k] = -d[i][c];
-    }
-  });
+  assemble_divergence_entries(s, bt, true);
 }
 
 void assemble_load(const LevelStructure& s, const ScalarFunction& f, Vector& b) {

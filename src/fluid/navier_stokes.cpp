@@ -30,6 +30,19 @@ std::shared_ptr<const solvers::SolverConfig> fixed_child(solvers::SolverType typ
   return c;
 }
 
+/// A V(2,2) multigrid at `path` with one step of `smoother` and the direct coarse solve.
+solvers::SolverConfig multigrid_v22(const std::string& path, solvers::SolverType smoother) {
+  solvers::SolverConfig c;
+  c.type = solvers::SolverType::multigrid;
+  c.key_path = path;
+  c.cycle = solvers::CycleType::V;
+  c.pre_steps = 2;
+  c.post_steps = 2;
+  c.smoother = fixed_child(smoother, path + ".smoother");
+  c.coarse = fixed_child(solvers::SolverType::umfpack, path + ".coarse");
+  return c;
+}
+
 void check_setup(const FluidSetup& s) {
   if (!(s.density > 0.0) || !std::isfinite(s.density))
     throw core::Error("NavierStokes: the density must be positive");
@@ -49,16 +62,9 @@ void check_setup(const FluidSetup& s) {
 }  // namespace
 
 solvers::SolverConfig default_momentum_solver() {
-  solvers::SolverConfig c;
-  c.type = solvers::SolverType::multigrid;
-  c.key_path = "fluid.momentum.solver";
+  solvers::SolverConfig c = multigrid_v22("fluid.momentum.solver", solvers::SolverType::ilu0);
   c.stop.rel_tol = 1e-3;
   c.stop.max_iter = 25;
-  c.cycle = solvers::CycleType::V;
-  c.pre_steps = 2;
-  c.post_steps = 2;
-  c.smoother = fixed_child(solvers::SolverType::ilu0, c.key_path + ".smoother");
-  c.coarse = fixed_child(solvers::SolverType::umfpack, c.key_path + ".coarse");
   return c;
 }
 
@@ -68,16 +74,10 @@ solvers::SolverConfig default_pressure_solver() {
   c.key_path = "fluid.pressure.solver";
   c.stop.rel_tol = 1e-10;
   c.stop.max_iter = 100;
-  auto mg = std::make_shared<solvers::SolverConfig>();
-  mg->type = solvers::SolverType::multigrid;
-  mg->key_path = c.key_path + ".preconditioner";
+  auto mg = std::make_shared<solvers::SolverConfig>(
+      multigrid_v22(c.key_path + ".preconditioner", solvers::SolverType::ssor));
   mg->fixed_steps = true;
   mg->steps = 1;
-  mg->cycle = solvers::CycleType::V;
-  mg->pre_steps = 2;
-  mg->post_steps = 2;
-  mg->smoother = fixed_child(solvers::SolverType::ssor, mg->key_path + ".smoother");
-  mg->coarse = fixed_child(solvers::SolverType::umfpack, mg->key_path + ".coarse");
   c.preconditioner = mg;
   return c;
 }

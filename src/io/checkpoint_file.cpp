@@ -81,6 +81,46 @@ struct HistoryColumns {
   }
 };
 
+/// A contact-history group: the two key columns of the records (the pair's ids, or the
+/// particle id and the wall surface), then the history columns, one row per record.
+template <class Record, class A, class B>
+void write_history_group(hid_t parent, const char* name, const std::vector<Record>& records,
+                         const char* a_name, A Record::*a, const char* b_name, B Record::*b) {
+  h5::Group g = h5::create_group(parent, name);
+  std::vector<A> ka;
+  std::vector<B> kb;
+  HistoryColumns cols;
+  for (const Record& r : records) {
+    ka.push_back(r.*a);
+    kb.push_back(r.*b);
+    cols.push(r.history);
+  }
+  h5::write_dataset(g.get(), a_name, ka.data(), {ka.size()});
+  h5::write_dataset(g.get(), b_name, kb.data(), {kb.size()});
+  cols.write(g.get());
+}
+
+template <class Record, class A, class B>
+std::vector<Record> read_history_group(hid_t parent, const char* name, const char* a_name,
+                                       A Record::*a, const char* b_name, B Record::*b) {
+  h5::Group g = h5::open_group(parent, name);
+  const std::vector<hsize_t> shape = h5::dataset_shape(g.get(), a_name);
+  const hsize_t m = shape.empty() ? 0 : shape[0];
+  std::vector<A> ka(m);
+  std::vector<B> kb(m);
+  h5::read_dataset(g.get(), a_name, ka.data(), {m});
+  h5::read_dataset(g.get(), b_name, kb.data(), {m});
+  HistoryColumns cols;
+  cols.read(g.get(), m);
+  std::vector<Record> out(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    out[k].*a = ka[k];
+    out[k].*b = kb[k];
+    out[k].history = cols.at(k);
+  }
+  return out;
+}
+
 void write_particles(hid_t g, const dem::ParticleSet& p) {
   const hsize_t n = p.size();
   h5::write_dataset(g, "id", p.id.data(), {n});
@@ -192,29 +232,11 @@ void write_dem(hid_t f, const dem::DemState& d) {
   }
   {
     h5::Group contacts = h5::create_group(f, "contacts");
-    h5::Group pairs = h5::create_group(contacts.get(), "pairs");
-    std::vector<std::int64_t> id_i, id_j;
-    HistoryColumns cols;
-    for (const dem::PairHistoryRecord& r : d.pair_history) {
-      id_i.push_back(r.id_i);
-      id_j.push_back(r.id_j);
-      cols.push(r.history);
-    }
-    h5::write_dataset(pairs.get(), "id_i", id_i.data(), {id_i.size()});
-    h5::write_dataset(pairs.get(), "id_j", id_j.data(), {id_j.size()});
-    cols.write(pairs.get());
-    h5::Group walls = h5::create_group(contacts.get(), "walls");
-    std::vector<std::int64_t> pid;
-    std::vector<std::int32_t> surface;
-    HistoryColumns wcols;
-    for (const dem::WallHistoryRecord& r : d.wall_history) {
-      pid.push_back(r.particle_id);
-      surface.push_back(r.surface);
-      wcols.push(r.history);
-    }
-    h5::write_dataset(walls.get(), "particle_id", pid.data(), {pid.size()});
-    h5::write_dataset(walls.get(), "surface", surface.data(), {surface.size()});
-    wcols.write(walls.get());
+    write_history_group(contacts.get(), "pairs", d.pair_history, "id_i",
+                        &dem::PairHistoryRecord::id_i, "id_j", &dem::PairHistoryRecord::id_j);
+    write_history_group(contacts.get(), "walls", d.wall_history, "particle_id",
+                        &dem::WallHistoryRecord::particle_id, "surface",
+                        &dem::WallHistoryRecord::surface);
   }
   {
     h5::Group g = h5::create_group(f, "statistics");
@@ -301,26 +323,12 @@ dem::DemState read_dem(hid_t f) {
   }
   {
     h5::Group contacts = h5::open_group(f, "contacts");
-    h5::Group pairs = h5::open_group(contacts.get(), "pairs");
-    const std::vector<hsize_t> shape = h5::dataset_shape(pairs.get(), "id_i");
-    const hsize_t m = shape.empty() ? 0 : shape[0];
-    std::vector<std::int64_t> id_i(m), id_j(m);
-    h5::read_dataset(pairs.get(), "id_i", id_i.data(), {m});
-    h5::read_dataset(pairs.get(), "id_j", id_j.data(), {m});
-    HistoryColumns cols;
-    cols.read(pairs.get(), m);
-    for (std::size_t k = 0; k < m; ++k) d.pair_history.push_back({id_i[k], id_j[k], cols.at(k)});
-    h5::Group walls = h5::open_group(contacts.get(), "walls");
-    const std::vector<hsize_t> wshape = h5::dataset_shape(walls.get(), "particle_id");
-    const hsize_t mw = wshape.empty() ? 0 : wshape[0];
-    std::vector<std::int64_t> pid(mw);
-    std::vector<std::int32_t> surface(mw);
-    h5::read_dataset(walls.get(), "particle_id", pid.data(), {mw});
-    h5::read_dataset(walls.get(), "surface", surface.data(), {mw});
-    HistoryColumns wcols;
-    wcols.read(walls.get(), mw);
-    for (std::size_t k = 0; k < mw; ++k)
-      d.wall_history.push_back({pid[k], surface[k], wcols.at(k)});
+    d.pair_history =
+        read_history_group(contacts.get(), "pairs", "id_i", &dem::PairHistoryRecord::id_i, "id_j",
+                           &dem::PairHistoryRecord::id_j);
+    d.wall_history = read_history_group(contacts.get(), "walls", "particle_id",
+                                        &dem::WallHistoryRecord::particle_id, "surface",
+                                        &dem::WallHistoryRecord::surface);
   }
   {
     h5::Group g = h5::open_group(f, "statistics");

@@ -2,22 +2,16 @@
 #include "io/fluid_checkpoint.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <system_error>
 
 #include "core/error.hpp"
 #include "io/hdf5_file.hpp"
-#include "io/output_files.hpp"
 
 namespace tumble::io {
-
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -191,39 +185,6 @@ FluidCheckpoint read_fluid_state(hid_t loc) {
       throw core::Error(fmt::format("extra array '{}' is not one-dimensional", name));
     read_vector(g.get(), name, static_cast<std::int64_t>(shape[0]), c.extra[name]);
   }
-  return c;
-}
-
-void write_fluid_checkpoint(const fs::path& path, const FluidCheckpoint& c) {
-  write_file_atomic(path, [&](const fs::path& tmp) {
-    h5::File file = h5::create_file(tmp);
-    write_fluid_state(file.get(), c);
-    file.close(fmt::format("cannot close '{}'", tmp.string()));
-  });
-}
-
-FluidCheckpoint read_fluid_checkpoint(const fs::path& path) {
-  const std::string file = path.string();
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec))
-    throw core::InputError(file, 0, "", "cannot open the fluid checkpoint (no such regular file)");
-  h5::QuietErrors quiet;
-  if (H5Fis_hdf5(path.c_str()) <= 0)
-    throw core::InputError(file, 0, "", "not a fluid checkpoint: the file is not HDF5");
-  try {
-    h5::File f = h5::open_file_read(path);
-    return read_fluid_state(f.get());
-  } catch (const core::InputError&) {
-    throw;
-  } catch (const core::Error& e) {
-    throw core::InputError(file, 0, "", std::string("invalid fluid checkpoint: ") + e.what());
-  }
-}
-
-FluidCheckpoint read_fluid_checkpoint(const fs::path& path, const MeshSignature& expected) {
-  FluidCheckpoint c = read_fluid_checkpoint(path);
-  if (const std::string why = signature_mismatch(c.mesh, expected); !why.empty())
-    throw core::InputError(path.string(), 0, "", "checkpoint written for another mesh: " + why);
   return c;
 }
 

@@ -5,21 +5,20 @@
 /// momentum residual used by the volume-integral forces) and any further named arrays, plus a
 /// signature of the mesh so that restarting on another mesh is a clear error. Doubles are
 /// stored as IEEE F64LE, so they read back exactly. Layout (format "tumble-fluid-checkpoint",
-/// version 1), in a group (the file root for the file functions):
+/// version 1), in a group (the /fluid group of a run checkpoint, io/checkpoint_file.hpp, which
+/// writes the file atomically):
 ///   attrs     format, version, time, steps, dt,
 ///             mesh_vertices, mesh_faces, mesh_elements, mesh_levels (int64)
 ///   datasets  mesh_lo, mesh_hi (3) (bounding box of the finest vertices),
 ///             velocity_x, velocity_y, velocity_z (F), pressure (E),
 ///             previous_velocity_x/_y/_z (F) or absent, extra/<name> (any length)
-/// Files are written to a temporary name, fsync'ed and renamed (a kill never leaves a torn
-/// file under the final name). Reference: HDF5 1.10; POSIX rename(2).
+/// Reference: HDF5 1.10.
 #pragma once
 
 #include <hdf5.h>
 
 #include <array>
 #include <cstdint>
-#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
@@ -86,18 +85,5 @@ inline constexpr std::int64_t kFluidCheckpointVersion = 1;
 void write_fluid_state(hid_t loc, const FluidCheckpoint& c);
 /// Reads what write_fluid_state() wrote; core::Error naming the problem otherwise.
 FluidCheckpoint read_fluid_state(hid_t loc);
-
-/// Writes `c` to `path` atomically (path + ".tmp", fsync, rename, fsync of the folder);
-/// `path` is untouched on failure (core::Error).
-void write_fluid_checkpoint(const std::filesystem::path& path, const FluidCheckpoint& c);
-
-/// Reads a file written by write_fluid_checkpoint(). Throws core::InputError(path, ...) when
-/// the file does not exist, is not HDF5, is not a fluid checkpoint of this version or is
-/// inconsistent, naming the problem.
-FluidCheckpoint read_fluid_checkpoint(const std::filesystem::path& path);
-/// The same, and core::InputError(path, ...) "checkpoint written for another mesh: ..." when
-/// the stored signature does not match `expected`.
-FluidCheckpoint read_fluid_checkpoint(const std::filesystem::path& path,
-                                      const MeshSignature& expected);
 
 }  // namespace tumble::io

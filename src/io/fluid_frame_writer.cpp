@@ -16,6 +16,7 @@
 #include "core/error.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/output_files.hpp"
+#include "io/xdmf_collection.hpp"
 #include "io/xdmf_text.hpp"
 
 namespace tumble::io {
@@ -71,14 +72,6 @@ void write_fields(hid_t file, const char* group, const std::vector<Field>& field
   }
 }
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream all;
-  all << in.rdbuf();
-  if (!in) throw core::Error(fmt::format("cannot read '{}' to resume it", path.string()));
-  return all.str();
-}
-
 }  // namespace
 
 Field scalar_field(std::string name, std::span<const double> values) {
@@ -114,41 +107,21 @@ FluidFrameWriter::FluidFrameWriter(fs::path directory, const mesh::MeshLevel& me
     throw core::Error(fmt::format("fluid frame output: invalid name '{}'", name_));
   create_output_directory(directory_ / "frames");
   const fs::path xdmf = xdmf_path();
-  std::error_code ec;
-  if (fs::exists(xdmf, ec)) {
-    const std::string text = slurp(xdmf);
-    // The grids as write() formats them, from their opening to their closing line; each kept
-    // one must describe this mesh (same topology and geometry text).
-    const std::string open = fmt::format("      <Grid Name=\"{}_", name_);
-    const std::string close = "      </Grid>\n";
-    const std::string time_key = "<Time Value=\"";
-    const std::string mesh_text = mesh_items();
-    for (std::size_t pos = text.find(open); pos != std::string::npos; pos = text.find(open, pos)) {
-      const std::size_t end = text.find(close, pos);
-      const std::size_t tk = text.find(time_key, pos);
-      if (end == std::string::npos || tk == std::string::npos || tk > end)
-        throw core::Error(fmt::format("cannot resume '{}': a frame without time", xdmf.string()));
-      const char* number = text.c_str() + pos + open.size();
-      char* stop = nullptr;
-      const unsigned long frame = std::strtoul(number, &stop, 10);
-      if (stop == number)
-        throw core::Error(fmt::format("cannot resume '{}': a frame without number", xdmf.string()));
-      const double time = std::strtod(text.c_str() + tk + time_key.size(), nullptr);
-      std::string grid = text.substr(pos, end + close.size() - pos);
-      if (frame < next_frame && time <= at.time) {
-        if (grid.find(mesh_text) == std::string::npos)
-          throw core::Error(fmt::format(
-              "cannot resume '{}': frame {} was written for another mesh (not {} hexahedra and "
-              "{} vertices in '{}')",
-              xdmf.string(), frame, elements_, vertices_, mesh_file_name()));
-        grids_.push_back(std::move(grid));
-      }
-      pos = end + close.size();
-    }
+  // Each kept frame must describe this mesh (same topology and geometry text).
+  const std::string mesh_text = mesh_items();
+  for (xdmf::FrameGrid& g : xdmf::read_frame_grids(xdmf, name_)) {
+    if (g.frame >= next_frame || g.time > at.time) continue;
+    if (g.text.find(mesh_text) == std::string::npos)
+      throw core::Error(fmt::format(
+          "cannot resume '{}': frame {} was written for another mesh (not {} hexahedra and "
+          "{} vertices in '{}')",
+          xdmf.string(), g.frame, elements_, vertices_, mesh_file_name()));
+    grids_.push_back(std::move(g.text));
   }
   // The kept frames describe this mesh: rewriting its file leaves them valid.
   write_mesh(mesh);
-  if (fs::exists(xdmf, ec)) write_collection(nullptr);
+  std::error_code ec;
+  if (fs::exists(xdmf, ec)) write_collection({});
   // Frame files of the dropped frames (a killed run may have written past its checkpoint).
   remove_frame_files_from(directory_ / "frames", name_ + "_", next_frame);
 }
@@ -195,13 +168,8 @@ std::string FluidFrameWriter::mesh_items() const {
   return g;
 }
 
-void FluidFrameWriter::write_collection(const std::string* extra) const {
-  std::string body = fmt::format(
-      "    <Grid Name=\"{}\" GridType=\"Collection\" CollectionType=\"Temporal\">\n", name_);
-  for (const std::string& g : grids_) body += g;
-  if (extra) body += *extra;
-  body += "    </Grid>\n";
-  write_text_file_atomic(xdmf_path(), xdmf::document(body));
+void FluidFrameWriter::write_collection(std::string_view extra) const {
+  write_text_file_atomic(xdmf_path(), xdmf::temporal_collection(name_, grids_, extra));
 }
 
 std::size_t FluidFrameWriter::write(double time, const std::vector<Field>& cell_fields,
@@ -241,7 +209,7 @@ std::size_t FluidFrameWriter::write(double time, const std::vector<Field>& cell_
                          Number::float64, vertices_, kIndent);
   g += "      </Grid>\n";
 
-  write_collection(&g);
+  write_collection(g);
   grids_.push_back(std::move(g));  // only after the file is in place (strong guarantee)
   ++next_frame_;
   return frame;

@@ -21,6 +21,7 @@
 #include <filesystem>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/vec3.hpp"
@@ -86,8 +87,8 @@ class FluidFrameWriter {
   void write_mesh(const mesh::MeshLevel& mesh) const;
   /// Topology and Geometry elements of a grid (referencing the mesh file).
   std::string mesh_items() const;
-  /// Rewrites <name>.xdmf atomically with grids_ and then *extra (if not null).
-  void write_collection(const std::string* extra) const;
+  /// Rewrites <name>.xdmf atomically with grids_ and then `extra`.
+  void write_collection(std::string_view extra) const;
 
   std::filesystem::path directory_;
   std::string name_;

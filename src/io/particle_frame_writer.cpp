@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/output_files.hpp"
+#include "io/xdmf_collection.hpp"
 #include "io/xdmf_text.hpp"
 
 namespace tumble::io {
@@ -55,38 +56,9 @@ ParticleFrameWriter::ParticleFrameWriter(fs::path directory, std::string name, R
   const fs::path xdmf = xdmf_path();
   std::error_code ec;
   if (fs::exists(xdmf, ec)) {
-    std::string text;
-    {
-      std::ifstream in(xdmf, std::ios::binary);
-      std::ostringstream all;
-      all << in.rdbuf();
-      text = all.str();
-      if (!in) throw core::Error(fmt::format("cannot read '{}' to resume it", xdmf.string()));
-    }
-    // The grids as write() formats them: from their opening line to their closing line.
-    const std::string open = fmt::format("      <Grid Name=\"{}_", name_);
-    const std::string close = "      </Grid>\n";
-    const std::string time_key = "<Time Value=\"";
-    for (std::size_t pos = text.find(open); pos != std::string::npos; pos = text.find(open, pos)) {
-      const std::size_t end = text.find(close, pos);
-      const std::size_t tk = text.find(time_key, pos);
-      if (end == std::string::npos || tk == std::string::npos || tk > end)
-        throw core::Error(fmt::format("cannot resume '{}': a frame without time", xdmf.string()));
-      const char* number = text.c_str() + pos + open.size();
-      char* stop = nullptr;
-      const unsigned long frame = std::strtoul(number, &stop, 10);
-      const double time = std::strtod(text.c_str() + tk + time_key.size(), nullptr);
-      if (stop == number)
-        throw core::Error(fmt::format("cannot resume '{}': a frame without number", xdmf.string()));
-      if (frame < next_frame && time <= at.time)
-        grids_.push_back(text.substr(pos, end + close.size() - pos));
-      pos = end + close.size();
-    }
-    std::string body = fmt::format(
-        "    <Grid Name=\"{}\" GridType=\"Collection\" CollectionType=\"Temporal\">\n", name_);
-    for (const std::string& g : grids_) body += g;
-    body += "    </Grid>\n";
-    write_text_file_atomic(xdmf, xdmf::document(body));
+    for (xdmf::FrameGrid& g : xdmf::read_frame_grids(xdmf, name_))
+      if (g.frame < next_frame && g.time <= at.time) grids_.push_back(std::move(g.text));
+    write_text_file_atomic(xdmf, xdmf::temporal_collection(name_, grids_));
   }
   // Frame files of the dropped frames (a killed run may have written past its checkpoint).
   remove_frame_files_from(directory_ / "frames", name_ + "_", next_frame);
@@ -157,12 +129,7 @@ std::size_t ParticleFrameWriter::write(double time, const dem::ParticleSet& p) {
   g += xdmf::attribute("contacts", false, Center::node, rel, "/contacts", Number::int32, n, in);
   g += "      </Grid>\n";
 
-  std::string body = fmt::format(
-      "    <Grid Name=\"{}\" GridType=\"Collection\" CollectionType=\"Temporal\">\n", name_);
-  for (const std::string& old : grids_) body += old;
-  body += g;
-  body += "    </Grid>\n";
-  write_text_file_atomic(xdmf_path(), xdmf::document(body));
+  write_text_file_atomic(xdmf_path(), xdmf::temporal_collection(name_, grids_, g));
   grids_.push_back(std::move(g));  // only after the file is in place (strong guarantee)
   ++next_frame_;
   return frame;

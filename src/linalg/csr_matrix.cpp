@@ -29,21 +29,8 @@ constexpr Index kParallelRows = 4096;
 void CsrMatrix::set_zero() { std::fill(values_.begin(), values_.end(), 0.0); }
 
 void CsrMatrix::apply(const Vector& x, Vector& y) const {
-  const CsrPattern& p = *pattern_;
-  if (x.size() != static_cast<std::size_t>(p.cols)) size_error("apply", x.size(), p.cols);
-  if (y.size() != static_cast<std::size_t>(p.rows)) y.resize(p.rows);
-  const std::int64_t* rp = p.row_ptr.data();
-  const Index* ci = p.col.data();
-  const double* v = values_.data();
-  const double* xd = x.data();
-  double* yd = y.data();
-  const Index n = p.rows;
-#pragma omp parallel for schedule(static) if (n >= kParallelRows)
-  for (Index i = 0; i < n; ++i) {
-    double s = 0.0;
-    for (std::int64_t k = rp[i]; k < rp[i + 1]; ++k) s += v[k] * xd[ci[k]];
-    yd[i] = s;
-  }
+  if (y.size() != static_cast<std::size_t>(pattern_->rows)) y.resize(pattern_->rows);
+  apply(x, y, 1.0, 0.0);  // alpha * s with alpha = 1 is s exactly
 }
 
 void CsrMatrix::apply(const Vector& x, Vector& y, double alpha, double beta) const {

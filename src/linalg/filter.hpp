@@ -37,7 +37,7 @@ class UnitFilter final : public Filter {
   std::vector<double>& values() { return values_; }
   const std::vector<double>& values() const { return values_; }
   void filter_rhs(Vector& b) const override;
-  void filter_sol(Vector& x) const override;
+  void filter_sol(Vector& x) const override;  ///< = filter_rhs
   void filter_def(Vector& d) const override;
   void filter_cor(Vector& c) const override;
   void filter_mat(CsrMatrix& a) const override;
@@ -63,11 +63,11 @@ class MeanFilter final : public Filter {
   const std::vector<Index>& fixed_dofs() const { return fixed_; }
   /// Number of DoFs not fixed (0: every DoF fixed, the filter only zeroes).
   std::size_t free_count() const { return weights_.size() - fixed_.size(); }
-  void filter_rhs(Vector& b) const override;
-  void filter_sol(Vector& x) const override;
+  void filter_rhs(Vector& b) const override;  ///< = filter_def: onto the range
+  void filter_sol(Vector& x) const override;  ///< = filter_cor: weighted mean zero
   void filter_def(Vector& d) const override;
   void filter_cor(Vector& c) const override;
-  void filter_mat(CsrMatrix& a) const override;
+  void filter_mat(CsrMatrix& a) const override;  ///< unit rows at the fixed DoFs only
 
  private:
   std::vector<double> weights_;  ///< zero at fixed DoFs

@@ -2,6 +2,7 @@
 #include "mesh/mesh_quality.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -23,9 +24,15 @@ double scaled(const HexJacobian& j) {
   return n > 0.0 ? j.det / n : 0.0;
 }
 
-// (value, element) comparisons: ties go to the lower element index (deterministic result
-// whatever the thread count).
-bool less_at(double a, Index ia, double b, Index ib) { return a < b || (a == b && ia < ib); }
+// The lowest value offered and its element. Ties go to the lower element index, so the result
+// does not depend on the thread count; NaN is never taken.
+struct Lowest {
+  double value = std::numeric_limits<double>::infinity();
+  Index elem = kNone;
+  void offer(double v, Index e) {
+    if (v < value || (v == value && elem != kNone && e < elem)) value = v, elem = e;
+  }
+};
 
 std::string fmt_point(const core::Vec3& p) {
   char buf[96];
@@ -82,52 +89,30 @@ MeshQuality compute_quality(const MeshLevel& m) {
   MeshQuality out;
   const Index ne = m.num_elements();
   if (ne == 0) return out;
-  out.min_jacobian = out.min_scaled_jacobian = std::numeric_limits<double>::infinity();
-  out.max_jacobian = -std::numeric_limits<double>::infinity();
-  out.max_aspect_ratio = -std::numeric_limits<double>::infinity();
+  // min det J, -max det J, min scaled Jacobian, -max aspect ratio (maxima as minima of -value).
+  std::array<Lowest, 4> ext;
 #pragma omp parallel
   {
-    MeshQuality loc = out;
+    std::array<Lowest, 4> loc;
 #pragma omp for schedule(static)
     for (Index e = 0; e < ne; ++e) {
       const ElementQuality q = element_quality(gather_hex(m.vertices, m.elem_vertices[e]));
-      if (q.min_jacobian < loc.min_jacobian)
-        loc.min_jacobian = q.min_jacobian, loc.min_jacobian_elem = e;
-      if (q.max_jacobian > loc.max_jacobian)
-        loc.max_jacobian = q.max_jacobian, loc.max_jacobian_elem = e;
-      if (q.min_scaled_jacobian < loc.min_scaled_jacobian)
-        loc.min_scaled_jacobian = q.min_scaled_jacobian, loc.min_scaled_jacobian_elem = e;
-      if (q.aspect_ratio > loc.max_aspect_ratio)
-        loc.max_aspect_ratio = q.aspect_ratio, loc.max_aspect_ratio_elem = e;
+      const std::array<double, 4> v{q.min_jacobian, -q.max_jacobian, q.min_scaled_jacobian,
+                                    -q.aspect_ratio};
+      for (int k = 0; k < 4; ++k) loc[k].offer(v[k], e);
     }
 #pragma omp critical(tumble_mesh_quality)
-    {
-      if (loc.min_jacobian_elem != kNone &&
-          less_at(loc.min_jacobian, loc.min_jacobian_elem, out.min_jacobian,
-                  out.min_jacobian_elem == kNone ? ne : out.min_jacobian_elem)) {
-        out.min_jacobian = loc.min_jacobian;
-        out.min_jacobian_elem = loc.min_jacobian_elem;
-      }
-      if (loc.max_jacobian_elem != kNone &&
-          less_at(-loc.max_jacobian, loc.max_jacobian_elem, -out.max_jacobian,
-                  out.max_jacobian_elem == kNone ? ne : out.max_jacobian_elem)) {
-        out.max_jacobian = loc.max_jacobian;
-        out.max_jacobian_elem = loc.max_jacobian_elem;
-      }
-      if (loc.min_scaled_jacobian_elem != kNone &&
-          less_at(loc.min_scaled_jacobian, loc.min_scaled_jacobian_elem, out.min_scaled_jacobian,
-                  out.min_scaled_jacobian_elem == kNone ? ne : out.min_scaled_jacobian_elem)) {
-        out.min_scaled_jacobian = loc.min_scaled_jacobian;
-        out.min_scaled_jacobian_elem = loc.min_scaled_jacobian_elem;
-      }
-      if (loc.max_aspect_ratio_elem != kNone &&
-          less_at(-loc.max_aspect_ratio, loc.max_aspect_ratio_elem, -out.max_aspect_ratio,
-                  out.max_aspect_ratio_elem == kNone ? ne : out.max_aspect_ratio_elem)) {
-        out.max_aspect_ratio = loc.max_aspect_ratio;
-        out.max_aspect_ratio_elem = loc.max_aspect_ratio_elem;
-      }
-    }
+    for (int k = 0; k < 4; ++k)
+      if (loc[k].elem != kNone) ext[k].offer(loc[k].value, loc[k].elem);
   }
+  out.min_jacobian = ext[0].value;
+  out.min_jacobian_elem = ext[0].elem;
+  out.max_jacobian = -ext[1].value;
+  out.max_jacobian_elem = ext[1].elem;
+  out.min_scaled_jacobian = ext[2].value;
+  out.min_scaled_jacobian_elem = ext[2].elem;
+  out.max_aspect_ratio = -ext[3].value;
+  out.max_aspect_ratio_elem = ext[3].elem;
   return out;
 }
 

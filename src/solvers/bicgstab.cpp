@@ -1,56 +1,22 @@
 /// Right-preconditioned BiCGStab (bicgstab.hpp).
 #include "solvers/bicgstab.hpp"
 
-#include <fmt/format.h>
-
 #include <cmath>
 
-#include "core/error.hpp"
 #include "linalg/vector_ops.hpp"
 
 namespace tumble::solvers {
 
-BicgstabSolver::BicgstabSolver(std::shared_ptr<const linalg::CsrMatrix> a,
-                               std::shared_ptr<const linalg::Filter> filter,
-                               std::shared_ptr<Solver> preconditioner)
-    : a_(std::move(a)), filter_(std::move(filter)), precond_(std::move(preconditioner)) {
-  if (!a_ || a_->rows() != a_->cols()) throw core::Error("BicgstabSolver: needs a square matrix");
-  set_stop_criteria(StopCriteria{});
-}
-
-void BicgstabSolver::init_symbolic() {
-  const auto n = static_cast<std::size_t>(a_->rows());
+void BicgstabSolver::resize_work(std::size_t n) {
   for (Vector* v : {&r_, &rhat_, &p_, &phat_, &v_, &s_, &shat_, &t_}) v->resize(n);
-  if (precond_) precond_->init_symbolic();
-}
-
-void BicgstabSolver::init_numeric() {
-  if (r_.size() != static_cast<std::size_t>(a_->rows())) init_symbolic();
-  if (precond_) precond_->init_numeric();
 }
 
 SolveReport BicgstabSolver::apply(Vector& cor, const Vector& def) {
-  const auto n = static_cast<std::size_t>(a_->rows());
-  if (def.size() != n) throw core::Error("BicgstabSolver::apply: wrong size");
-  if (r_.size() != n) init_symbolic();
-  cor.assign(n, 0.0);
-  linalg::copy(def, r_);
-  if (filter_) filter_->filter_def(r_);
+  begin_apply(cor, def, r_);
   // BiCGStab needs ||r|| for its breakdown tests anyway; it is reported in every mode.
   const double r0 = linalg::norm2(r_);
   if (monitor_.start(r0)) return monitor_.report();
 
-  auto precondition = [&](Vector& out, const Vector& in) {
-    if (precond_)
-      precond_->apply(out, in);
-    else
-      linalg::copy(in, out);
-    if (filter_) filter_->filter_cor(out);
-  };
-  auto product = [&](const Vector& x, Vector& y) {
-    a_->apply(x, y);
-    if (filter_) filter_->filter_def(y);
-  };
   auto breakdown = [&] { monitor_.force(SolveStatus::diverged, std::nan("")); };
 
   linalg::copy(r_, rhat_);
@@ -79,7 +45,7 @@ SolveReport BicgstabSolver::apply(Vector& cor, const Vector& def) {
     // s = r - alpha v
     linalg::copy(r_, s_);
     linalg::axpy(-alpha, v_, s_);
-    if (filter_) filter_->filter_def(s_);
+    filter_def(s_);
     const double snorm = linalg::norm2(s_);
     const StopCriteria& c = monitor_.criteria();
     const bool half_done = !monitor_.fixed() && monitor_.iterations() + 1 >= c.min_iter &&
@@ -105,21 +71,15 @@ SolveReport BicgstabSolver::apply(Vector& cor, const Vector& def) {
     // r = s - omega t
     linalg::copy(s_, r_);
     linalg::axpy(-omega, t_, r_);
-    if (filter_) filter_->filter_def(r_);
+    filter_def(r_);
     if (monitor_.step(linalg::norm2(r_))) break;
     if (omega == 0.0) {
       breakdown();
       break;
     }
   }
-  if (filter_) filter_->filter_cor(cor);
+  filter_cor(cor);
   return monitor_.report();
-}
-
-std::string BicgstabSolver::describe(int indent) const {
-  std::string s = fmt::format("{:{}}bicgstab {}\n", "", indent, describe_iteration());
-  if (precond_) s += precond_->describe(indent + 2);
-  return s;
 }
 
 }  // namespace tumble::solvers

@@ -11,25 +11,18 @@
 #include <memory>
 #include <string>
 
-#include "solvers/iterative_solver.hpp"
+#include "solvers/krylov_solver.hpp"
 
 namespace tumble::solvers {
 
-class BicgstabSolver final : public IterativeSolver {
+class BicgstabSolver final : public KrylovSolver {
  public:
-  /// preconditioner: any Solver (null: none), applied from the right.
-  BicgstabSolver(std::shared_ptr<const linalg::CsrMatrix> a,
-                 std::shared_ptr<const linalg::Filter> filter = nullptr,
-                 std::shared_ptr<Solver> preconditioner = nullptr);
-  void init_symbolic() override;
-  void init_numeric() override;
+  using KrylovSolver::KrylovSolver;
   SolveReport apply(Vector& cor, const Vector& def) override;
-  std::string describe(int indent = 0) const override;
 
  private:
-  std::shared_ptr<const linalg::CsrMatrix> a_;
-  std::shared_ptr<const linalg::Filter> filter_;
-  std::shared_ptr<Solver> precond_;
+  const char* method() const override { return "bicgstab"; }
+  void resize_work(std::size_t n) override;
   Vector r_, rhat_, p_, phat_, v_, s_, shat_, t_;
 };
 

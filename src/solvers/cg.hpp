@@ -12,25 +12,18 @@
 #include <memory>
 #include <string>
 
-#include "solvers/iterative_solver.hpp"
+#include "solvers/krylov_solver.hpp"
 
 namespace tumble::solvers {
 
-class CgSolver final : public IterativeSolver {
+class CgSolver final : public KrylovSolver {
  public:
-  /// preconditioner: any Solver (null: none), applied as z = M^-1 r via apply(z, r).
-  CgSolver(std::shared_ptr<const linalg::CsrMatrix> a,
-           std::shared_ptr<const linalg::Filter> filter = nullptr,
-           std::shared_ptr<Solver> preconditioner = nullptr);
-  void init_symbolic() override;
-  void init_numeric() override;
+  using KrylovSolver::KrylovSolver;
   SolveReport apply(Vector& cor, const Vector& def) override;
-  std::string describe(int indent = 0) const override;
 
  private:
-  std::shared_ptr<const linalg::CsrMatrix> a_;
-  std::shared_ptr<const linalg::Filter> filter_;
-  std::shared_ptr<Solver> precond_;
+  const char* method() const override { return "cg"; }
+  void resize_work(std::size_t n) override;
   Vector r_, z_, p_, q_;
 };
 

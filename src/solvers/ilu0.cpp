@@ -13,10 +13,8 @@ namespace tumble::solvers {
 
 Ilu0Solver::Ilu0Solver(std::shared_ptr<const linalg::CsrMatrix> a,
                        std::shared_ptr<const linalg::Filter> filter, int blocks)
-    : a_(std::move(a)), filter_(std::move(filter)), blocks_(blocks) {
-  if (!a_ || a_->rows() != a_->cols()) throw core::Error("Ilu0Solver: needs a square matrix");
+    : MatrixSmoother("Ilu0Solver", std::move(a), std::move(filter)), blocks_(blocks) {
   if (blocks_ < 1) throw core::Error("Ilu0Solver: blocks must be >= 1");
-  set_fixed_steps(1);
 }
 
 void Ilu0Solver::init_symbolic() {
@@ -122,32 +120,23 @@ void Ilu0Solver::lu_solve(Vector& xv, const Vector& dv) const {
 }
 
 SolveReport Ilu0Solver::apply(Vector& cor, const Vector& def) {
-  const Index n = a_->rows();
-  if (!factored_ || udinv_.size() != static_cast<std::size_t>(n))
-    throw core::Error("Ilu0Solver::apply before init_numeric()");
-  if (def.size() != udinv_.size()) throw core::Error("Ilu0Solver::apply: wrong size");
-  cor.resize(n);
-  const bool measure = monitor_.needs_residuals();
-  if (monitor_.start(measure ? linalg::norm2(def) : 0.0)) {
-    linalg::fill(cor, 0.0);
+  if (begin_apply(cor, def, factored_ ? udinv_.size() : static_cast<std::size_t>(-1)))
     return monitor_.report();
-  }
+  const bool measure = monitor_.needs_residuals();
   lu_solve(cor, def);
-  if (filter_) filter_->filter_cor(cor);
+  filter_cor(cor);
   for (;;) {
     // The defect of the current iterate is needed both to measure it and for the next step.
     const bool last_unmeasured = !measure && monitor_.iterations() + 1 >= monitor_.steps();
     double res = 0.0;
     if (!last_unmeasured) {
-      a_->apply(cor, r_);
-      linalg::axpby(1.0, def, -1.0, r_);
-      if (filter_) filter_->filter_def(r_);
+      defect(cor, def, r_);
       if (measure) res = linalg::norm2(r_);
     }
     if (monitor_.step(res)) break;
     lu_solve(t_, r_);
     linalg::axpy(1.0, t_, cor);
-    if (filter_) filter_->filter_cor(cor);
+    filter_cor(cor);
   }
   return monitor_.report();
 }

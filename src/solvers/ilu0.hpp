@@ -15,12 +15,12 @@
 #include <string>
 #include <vector>
 
-#include "solvers/iterative_solver.hpp"
+#include "solvers/matrix_smoother.hpp"
 #include "solvers/row_blocks.hpp"
 
 namespace tumble::solvers {
 
-class Ilu0Solver final : public IterativeSolver {
+class Ilu0Solver final : public MatrixSmoother {
  public:
   explicit Ilu0Solver(std::shared_ptr<const linalg::CsrMatrix> a,
                       std::shared_ptr<const linalg::Filter> filter = nullptr, int blocks = 1);
@@ -38,8 +38,6 @@ class Ilu0Solver final : public IterativeSolver {
   /// x = (LU)^-1 d.
   void lu_solve(Vector& x, const Vector& d) const;
 
-  std::shared_ptr<const linalg::CsrMatrix> a_;
-  std::shared_ptr<const linalg::Filter> filter_;
   std::vector<double> lu_;     ///< L (strictly lower, unit diagonal implied) and U, A's pattern
   std::vector<double> udinv_;  ///< 1 / u_ii
   std::vector<std::int64_t> mark_;  ///< blocks touch disjoint column ranges of it

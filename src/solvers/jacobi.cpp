@@ -22,20 +22,11 @@ constexpr Index kParallelRows = 4096;
 
 JacobiSolver::JacobiSolver(std::shared_ptr<const linalg::CsrMatrix> a,
                            std::shared_ptr<const linalg::Filter> filter, double omega)
-    : a_(std::move(a)), filter_(std::move(filter)), omega_(omega) {
-  if (!a_ || a_->rows() != a_->cols()) throw core::Error("JacobiSolver: needs a square matrix");
-  set_fixed_steps(1);
-}
+    : MatrixSmoother("JacobiSolver", std::move(a), std::move(filter)), omega_(omega) {}
 
 void JacobiSolver::init_numeric() {
   const linalg::CsrPattern& p = a_->pattern();
-  omega_dinv_.resize(p.rows);
-  for (Index i = 0; i < p.rows; ++i) {
-    const double d = p.diag_pos[i] >= 0 ? a_->values()[p.diag_pos[i]] : 0.0;
-    if (!(d != 0.0) || !std::isfinite(d))
-      throw core::Error(fmt::format("JacobiSolver: zero or missing diagonal in row {}", i));
-    omega_dinv_[i] = omega_ / d;
-  }
+  omega_dinv_ = scaled_inverse_diagonal(*a_, omega_, "JacobiSolver");
   r_.resize(p.rows);
   t_.resize(p.rows);
 }
@@ -43,32 +34,23 @@ void JacobiSolver::init_numeric() {
 SolveReport JacobiSolver::apply(Vector& cor, const Vector& def) {
   const linalg::CsrPattern& p = a_->pattern();
   const Index n = p.rows;
-  if (omega_dinv_.size() != static_cast<std::size_t>(n))
-    throw core::Error("JacobiSolver::apply before init_numeric()");
-  if (def.size() != omega_dinv_.size()) throw core::Error("JacobiSolver::apply: wrong size");
-  cor.resize(n);
+  if (begin_apply(cor, def, omega_dinv_.size())) return monitor_.report();
   const bool measure = monitor_.needs_residuals();
   const double* w = omega_dinv_.data();
   // Step 1 from c = 0: c = omega D^-1 d.
-  if (monitor_.start(measure ? linalg::norm2(def) : 0.0)) {
-    linalg::fill(cor, 0.0);
-    return monitor_.report();
-  }
   {
     const double* d = def.data();
     double* c = cor.data();
 #pragma omp parallel for schedule(static) if (n >= kParallelRows)
     for (Index i = 0; i < n; ++i) c[i] = w[i] * d[i];
   }
-  if (filter_) filter_->filter_cor(cor);
+  filter_cor(cor);
   const std::int64_t* rp = p.row_ptr.data();
   const Index* ci = p.col.data();
   const double* v = a_->values().data();
   for (;;) {
     if (measure) {
-      a_->apply(cor, r_);
-      linalg::axpby(1.0, def, -1.0, r_);
-      if (filter_) filter_->filter_def(r_);
+      defect(cor, def, r_);
       if (monitor_.step(linalg::norm2(r_))) break;
       double* c = cor.data();
       const double* r = r_.data();
@@ -87,7 +69,7 @@ SolveReport JacobiSolver::apply(Vector& cor, const Vector& def) {
       }
       std::swap(cor, t_);
     }
-    if (filter_) filter_->filter_cor(cor);
+    filter_cor(cor);
   }
   return monitor_.report();
 }

@@ -8,11 +8,11 @@
 #include <memory>
 #include <string>
 
-#include "solvers/iterative_solver.hpp"
+#include "solvers/matrix_smoother.hpp"
 
 namespace tumble::solvers {
 
-class JacobiSolver final : public IterativeSolver {
+class JacobiSolver final : public MatrixSmoother {
  public:
   JacobiSolver(std::shared_ptr<const linalg::CsrMatrix> a,
                std::shared_ptr<const linalg::Filter> filter = nullptr, double omega = 0.7);
@@ -23,8 +23,6 @@ class JacobiSolver final : public IterativeSolver {
   double omega() const { return omega_; }
 
  private:
-  std::shared_ptr<const linalg::CsrMatrix> a_;
-  std::shared_ptr<const linalg::Filter> filter_;
   double omega_;
   Vector omega_dinv_;  ///< omega / a_ii
   Vector r_, t_;       ///< work vectors

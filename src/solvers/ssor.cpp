@@ -29,25 +29,16 @@ const char* to_string(SsorVariant v) {
 SsorSolver::SsorSolver(std::shared_ptr<const linalg::CsrMatrix> a,
                        std::shared_ptr<const linalg::Filter> filter, double omega,
                        SsorVariant variant, int blocks)
-    : a_(std::move(a)),
-      filter_(std::move(filter)),
+    : MatrixSmoother("SsorSolver", std::move(a), std::move(filter)),
       omega_(omega),
       variant_(variant),
       blocks_(blocks) {
-  if (!a_ || a_->rows() != a_->cols()) throw core::Error("SsorSolver: needs a square matrix");
   if (blocks_ < 1) throw core::Error("SsorSolver: blocks must be >= 1");
-  set_fixed_steps(1);
 }
 
 void SsorSolver::init_numeric() {
   const linalg::CsrPattern& p = a_->pattern();
-  omega_dinv_.resize(p.rows);
-  for (Index i = 0; i < p.rows; ++i) {
-    const double d = p.diag_pos[i] >= 0 ? a_->values()[p.diag_pos[i]] : 0.0;
-    if (!(d != 0.0) || !std::isfinite(d))
-      throw core::Error(fmt::format("SsorSolver: zero or missing diagonal in row {}", i));
-    omega_dinv_[i] = omega_ / d;
-  }
+  omega_dinv_ = scaled_inverse_diagonal(*a_, omega_, "SsorSolver");
   r_.resize(p.rows);
   row_blocks_ = make_row_blocks(p.rows, blocks_);
   if (row_blocks_.count() > 1) x_old_.resize(p.rows);
@@ -63,142 +54,90 @@ inline double coupled(const double* x, const double* x_old, Index j, Index lo, I
              : x_old[j];
 }
 
+/// The arrays a sweep reads: the matrix (CSR with diagonal positions), omega / a_ii and d.
+struct SweepArrays {
+  const std::int64_t* rp;
+  const std::int64_t* dp;
+  const Index* ci;
+  const double* v;
+  const double* w;
+  const double* d;
+};
+
+/// One sweep over the rows i of [lo, hi), upwards (Forward) or downwards:
+/// x_i += w_i (d_i - sum_k a_ik x_k). Blocked: [lo, hi) is one of several blocks swept in
+/// parallel, and columns outside it read x_old (the iterate before the sweep); otherwise
+/// [lo, hi) holds every row and x_old is not read. FromZero: x = 0 before the sweep, so only
+/// the in-block strictly lower (forward) or upper (backward) part contributes, and
+/// x_i = w_i (d_i - ...).
+template <bool Forward, bool FromZero, bool Blocked>
+inline void sweep_rows(Index lo, Index hi, const SweepArrays& a, double* x, const double* xo) {
+  const std::int64_t* rp = a.rp;
+  const Index* ci = a.ci;
+  const double* v = a.v;
+  for (Index r = 0; r < hi - lo; ++r) {
+    const Index i = Forward ? lo + r : hi - 1 - r;
+    double s = a.d[i];
+    if constexpr (FromZero) {
+      const std::int64_t k0 = Forward ? rp[i] : a.dp[i] + 1, k1 = Forward ? a.dp[i] : rp[i + 1];
+      for (std::int64_t k = k0; k < k1; ++k)
+        if (!Blocked || (Forward ? ci[k] >= lo : ci[k] < hi)) s -= v[k] * x[ci[k]];
+      x[i] = a.w[i] * s;
+    } else {
+      for (std::int64_t k = rp[i]; k < rp[i + 1]; ++k)
+        s -= v[k] * (Blocked ? coupled(x, xo, ci[k], lo, hi - lo) : x[ci[k]]);
+      x[i] += a.w[i] * s;
+    }
+  }
+}
+
 }  // namespace
 
-void SsorSolver::step_blocked(Vector& xv, const Vector& dv, bool zero_start) {
+void SsorSolver::step(Vector& xv, const Vector& dv, bool zero_start) {
   const linalg::CsrPattern& p = a_->pattern();
-  const std::int64_t* rp = p.row_ptr.data();
-  const std::int64_t* dp = p.diag_pos.data();
-  const Index* ci = p.col.data();
-  const double* v = a_->values().data();
-  const double* w = omega_dinv_.data();
-  const double* d = dv.data();
+  const SweepArrays arrays{p.row_ptr.data(),    p.diag_pos.data(),  p.col.data(),
+                           a_->values().data(), omega_dinv_.data(), dv.data()};
   double* x = xv.data();
   double* xo = x_old_.data();
   const RowBlocks& rb = row_blocks_;
   const int nb = rb.count();
+  // One sweep, over all rows or over the blocks in parallel (each block is one thread's);
+  // forward is a std::bool_constant, so the direction is a compile-time constant of the kernel.
+  auto sweep = [&](auto forward, bool from_zero) {
+    constexpr bool kForward = decltype(forward)::value;
+    if (nb <= 1) {
+      if (from_zero)
+        sweep_rows<kForward, true, false>(0, p.rows, arrays, x, nullptr);
+      else
+        sweep_rows<kForward, false, false>(0, p.rows, arrays, x, nullptr);
+      return;
+    }
+    if (!from_zero) linalg::copy(xv, x_old_);
+#pragma omp parallel for schedule(static)
+    for (int b = 0; b < nb; ++b) {
+      if (from_zero)
+        sweep_rows<kForward, true, true>(rb.begin(b), rb.end(b), arrays, x, xo);
+      else
+        sweep_rows<kForward, false, true>(rb.begin(b), rb.end(b), arrays, x, xo);
+    }
+  };
   const bool fwd = variant_ != SsorVariant::backward;
   const bool bwd = variant_ != SsorVariant::forward;
-  if (fwd) {
-    if (zero_start) {  // x = 0 before: only the in-block strictly lower part contributes
-#pragma omp parallel for schedule(static)
-      for (int b = 0; b < nb; ++b) {
-        const Index lo = rb.begin(b), hi = rb.end(b);
-        for (Index i = lo; i < hi; ++i) {
-          double s = d[i];
-          for (std::int64_t k = rp[i]; k < dp[i]; ++k)
-            if (ci[k] >= lo) s -= v[k] * x[ci[k]];
-          x[i] = w[i] * s;
-        }
-      }
-    } else {
-      linalg::copy(xv, x_old_);
-#pragma omp parallel for schedule(static)
-      for (int b = 0; b < nb; ++b) {
-        const Index lo = rb.begin(b), hi = rb.end(b);
-        for (Index i = lo; i < hi; ++i) {
-          double s = d[i];
-          for (std::int64_t k = rp[i]; k < rp[i + 1]; ++k)
-            s -= v[k] * coupled(x, xo, ci[k], lo, hi - lo);
-          x[i] += w[i] * s;
-        }
-      }
-    }
-  }
-  if (bwd) {
-    if (zero_start && !fwd) {  // x = 0 before: only the in-block strictly upper part
-#pragma omp parallel for schedule(static)
-      for (int b = 0; b < nb; ++b) {
-        const Index lo = rb.begin(b), hi = rb.end(b);
-        for (Index i = hi - 1; i >= lo; --i) {
-          double s = d[i];
-          for (std::int64_t k = dp[i] + 1; k < rp[i + 1]; ++k)
-            if (ci[k] < hi) s -= v[k] * x[ci[k]];
-          x[i] = w[i] * s;
-        }
-      }
-    } else {
-      linalg::copy(xv, x_old_);
-#pragma omp parallel for schedule(static)
-      for (int b = 0; b < nb; ++b) {
-        const Index lo = rb.begin(b), hi = rb.end(b);
-        for (Index i = hi - 1; i >= lo; --i) {
-          double s = d[i];
-          for (std::int64_t k = rp[i]; k < rp[i + 1]; ++k)
-            s -= v[k] * coupled(x, xo, ci[k], lo, hi - lo);
-          x[i] += w[i] * s;
-        }
-      }
-    }
-  }
-}
-
-void SsorSolver::step(Vector& xv, const Vector& dv, bool zero_start) {
-  if (row_blocks_.count() > 1) return step_blocked(xv, dv, zero_start);
-  const linalg::CsrPattern& p = a_->pattern();
-  const Index n = p.rows;
-  const std::int64_t* rp = p.row_ptr.data();
-  const std::int64_t* dp = p.diag_pos.data();
-  const Index* ci = p.col.data();
-  const double* v = a_->values().data();
-  const double* w = omega_dinv_.data();
-  const double* d = dv.data();
-  double* x = xv.data();
-  const bool fwd = variant_ != SsorVariant::backward;
-  const bool bwd = variant_ != SsorVariant::forward;
-  if (fwd) {
-    if (zero_start) {  // x_j = 0 for j >= i: only the strictly lower part contributes
-      for (Index i = 0; i < n; ++i) {
-        double s = d[i];
-        for (std::int64_t k = rp[i]; k < dp[i]; ++k) s -= v[k] * x[ci[k]];
-        x[i] = w[i] * s;
-      }
-    } else {
-      for (Index i = 0; i < n; ++i) {
-        double s = d[i];
-        for (std::int64_t k = rp[i]; k < rp[i + 1]; ++k) s -= v[k] * x[ci[k]];
-        x[i] += w[i] * s;
-      }
-    }
-  }
-  if (bwd) {
-    if (zero_start && !fwd) {  // x_j = 0 for j <= i: only the strictly upper part contributes
-      for (Index i = n - 1; i >= 0; --i) {
-        double s = d[i];
-        for (std::int64_t k = dp[i] + 1; k < rp[i + 1]; ++k) s -= v[k] * x[ci[k]];
-        x[i] = w[i] * s;
-      }
-    } else {
-      for (Index i = n - 1; i >= 0; --i) {
-        double s = d[i];
-        for (std::int64_t k = rp[i]; k < rp[i + 1]; ++k) s -= v[k] * x[ci[k]];
-        x[i] += w[i] * s;
-      }
-    }
-  }
+  if (fwd) sweep(std::true_type{}, zero_start);
+  if (bwd) sweep(std::false_type{}, zero_start && !fwd);
 }
 
 SolveReport SsorSolver::apply(Vector& cor, const Vector& def) {
-  const Index n = a_->rows();
-  if (omega_dinv_.size() != static_cast<std::size_t>(n))
-    throw core::Error("SsorSolver::apply before init_numeric()");
-  if (def.size() != omega_dinv_.size()) throw core::Error("SsorSolver::apply: wrong size");
-  cor.resize(n);
+  if (begin_apply(cor, def, omega_dinv_.size())) return monitor_.report();
   const bool measure = monitor_.needs_residuals();
-  if (monitor_.start(measure ? linalg::norm2(def) : 0.0)) {
-    linalg::fill(cor, 0.0);
-    return monitor_.report();
-  }
   bool first = true;
   for (;;) {
     step(cor, def, first);
     first = false;
-    if (filter_) filter_->filter_cor(cor);
+    filter_cor(cor);
     double res = 0.0;
     if (measure) {
-      a_->apply(cor, r_);
-      linalg::axpby(1.0, def, -1.0, r_);
-      if (filter_) filter_->filter_def(r_);
+      defect(cor, def, r_);
       res = linalg::norm2(r_);
     }
     if (monitor_.step(res)) break;

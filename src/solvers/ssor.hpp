@@ -17,14 +17,14 @@
 #include <memory>
 #include <string>
 
-#include "solvers/iterative_solver.hpp"
+#include "solvers/matrix_smoother.hpp"
 #include "solvers/row_blocks.hpp"
 
 namespace tumble::solvers {
 
 enum class SsorVariant { symmetric, forward, backward };
 
-class SsorSolver final : public IterativeSolver {
+class SsorSolver final : public MatrixSmoother {
  public:
   SsorSolver(std::shared_ptr<const linalg::CsrMatrix> a,
              std::shared_ptr<const linalg::Filter> filter = nullptr, double omega = 1.0,
@@ -39,13 +39,9 @@ class SsorSolver final : public IterativeSolver {
 
  private:
   /// One step on x (zero_start: x is taken as 0 and the first sweep only reads the
-  /// triangle already computed).
+  /// triangle already computed), over row_blocks_.count() blocks in parallel when > 1.
   void step(Vector& x, const Vector& d, bool zero_start);
-  /// The same with row_blocks_.count() > 1 blocks in parallel.
-  void step_blocked(Vector& x, const Vector& d, bool zero_start);
 
-  std::shared_ptr<const linalg::CsrMatrix> a_;
-  std::shared_ptr<const linalg::Filter> filter_;
   double omega_;
   SsorVariant variant_;
   int blocks_;

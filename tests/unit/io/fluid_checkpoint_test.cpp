@@ -1,7 +1,7 @@
-// Fluid checkpoint (io/fluid_checkpoint.hpp): a state round-trips bit for bit (file and
-// embedded in a group of another file); a restart on another mesh, a file that is not a fluid
-// checkpoint and an inconsistent state are clear errors; a failed write leaves the previous
-// checkpoint untouched and no temporary file behind.
+// Fluid checkpoint state (io/fluid_checkpoint.hpp): a state round-trips bit for bit (as the
+// /fluid group of a run checkpoint, io/checkpoint_file.hpp, and in a group of another file);
+// a restart on another mesh and an inconsistent state are clear errors; a failed write leaves
+// the previous checkpoint untouched and no temporary file behind.
 #include "io/fluid_checkpoint.hpp"
 
 #include <gtest/gtest.h>
@@ -13,6 +13,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "io/checkpoint_file.hpp"
 #include "io/hdf5_file.hpp"
 #include "mesh/box_generator.hpp"
 
@@ -27,6 +28,24 @@ fs::path fresh_dir(const std::string& name) {
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
+}
+
+/// A fluid-run checkpoint holding `state` written to `file` (write_checkpoint).
+void write_state(const fs::path& file, const FluidCheckpoint& state) {
+  tumble::io::Checkpoint c;
+  c.case_name = "fluid_checkpoint_test";
+  c.kind = "fluid";
+  c.time = state.time;
+  c.steps = state.steps;
+  c.dt = 0.1;
+  c.fluid = state;
+  c.fluid_stepping = {0.1, "fractional_step_theta", 0.0};
+  tumble::io::write_checkpoint(file, c);
+}
+
+/// The /fluid state of the checkpoint `file` (read_checkpoint).
+FluidCheckpoint read_state(const fs::path& file) {
+  return tumble::io::read_checkpoint(file).fluid.value();
 }
 
 tumble::mesh::MeshHierarchy hierarchy(int n, int refinements, double length = 1.0) {
@@ -116,13 +135,14 @@ TEST(FluidCheckpoint, RoundTripIsBitExact) {
   EXPECT_EQ(sig.hi, (tumble::core::Vec3{1, 1, 1}));
   const fs::path file = fresh_dir("roundtrip") / "fluid.h5";
   const FluidCheckpoint c = make_state(h);
-  tumble::io::write_fluid_checkpoint(file, c);
-  expect_same(tumble::io::read_fluid_checkpoint(file), c);
-  expect_same(tumble::io::read_fluid_checkpoint(file, sig), c);
+  write_state(file, c);
+  const FluidCheckpoint read = read_state(file);
+  expect_same(read, c);
+  EXPECT_EQ(tumble::io::signature_mismatch(read.mesh, sig), "");
   // Without a previous velocity (before the first step): read back empty.
   const FluidCheckpoint first = make_state(h, false);
-  tumble::io::write_fluid_checkpoint(file, first);
-  const FluidCheckpoint back = tumble::io::read_fluid_checkpoint(file, sig);
+  write_state(file, first);
+  const FluidCheckpoint back = read_state(file);
   for (const auto& p : back.previous_velocity) EXPECT_TRUE(p.empty());
   expect_same(back, first);
   EXPECT_FALSE(fs::exists(file.string() + ".tmp"));
@@ -150,41 +170,15 @@ TEST(FluidCheckpoint, EmbeddedInGroupRoundTrips) {
 TEST(FluidCheckpoint, MismatchedMeshIsClearError) {
   const auto h = hierarchy(2, 1);
   const fs::path file = fresh_dir("mismatch") / "fluid.h5";
-  tumble::io::write_fluid_checkpoint(file, make_state(h));
-  auto message = [&](const MeshSignature& s) {
-    try {
-      tumble::io::read_fluid_checkpoint(file, s);
-    } catch (const tumble::core::InputError& e) {
-      EXPECT_EQ(e.file(), file.string());
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
+  write_state(file, make_state(h));
+  const MeshSignature written = read_state(file).mesh;
+  auto message = [&](const MeshSignature& s) { return tumble::io::signature_mismatch(written, s); };
   const std::string levels = message(tumble::io::mesh_signature(hierarchy(4, 0)));
-  EXPECT_NE(levels.find("another mesh: the checkpoint has 2 levels, the mesh 1"), std::string::npos)
-      << levels;
+  EXPECT_NE(levels.find("the checkpoint has 2 levels, the mesh 1"), std::string::npos) << levels;
   const std::string finer = message(tumble::io::mesh_signature(hierarchy(4, 1)));
   EXPECT_NE(finer.find("the checkpoint has 64 elements, the mesh 512"), std::string::npos) << finer;
   const std::string longer = message(tumble::io::mesh_signature(hierarchy(2, 1, 2.0)));
   EXPECT_NE(longer.find("spans [0, 1]"), std::string::npos) << longer;
-}
-
-TEST(FluidCheckpoint, NotACheckpointIsInputError) {
-  const fs::path dir = fresh_dir("bad");
-  using tumble::core::InputError;
-  EXPECT_THROW(tumble::io::read_fluid_checkpoint(dir / "missing.h5"), InputError);
-  std::ofstream(dir / "text.h5") << "not hdf5\n";
-  EXPECT_THROW(tumble::io::read_fluid_checkpoint(dir / "text.h5"), InputError);
-  {
-    tumble::io::h5::File f = tumble::io::h5::create_file(dir / "other.h5");
-    tumble::io::h5::write_attribute(f.get(), "format", std::string("tumble-checkpoint"));
-  }
-  try {
-    tumble::io::read_fluid_checkpoint(dir / "other.h5");
-    ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("not a fluid checkpoint"), std::string::npos) << e.what();
-  }
 }
 
 // An inconsistent state is refused before the file is touched.
@@ -192,20 +186,20 @@ TEST(FluidCheckpoint, InconsistentStateLeavesPreviousFile) {
   const auto h = hierarchy(2, 0);
   const fs::path file = fresh_dir("atomic") / "fluid.h5";
   const FluidCheckpoint good = make_state(h);
-  tumble::io::write_fluid_checkpoint(file, good);
+  write_state(file, good);
   using tumble::core::Error;
   FluidCheckpoint bad = good;
   bad.velocity[1].pop_back();
-  EXPECT_THROW(tumble::io::write_fluid_checkpoint(file, bad), Error);
+  EXPECT_THROW(write_state(file, bad), Error);
   bad = good;
   bad.pressure.push_back(1.0);
-  EXPECT_THROW(tumble::io::write_fluid_checkpoint(file, bad), Error);
+  EXPECT_THROW(write_state(file, bad), Error);
   bad = good;
   bad.previous_velocity[2].clear();  // neither complete nor empty
-  EXPECT_THROW(tumble::io::write_fluid_checkpoint(file, bad), Error);
+  EXPECT_THROW(write_state(file, bad), Error);
   bad = good;
   bad.extra["a/b"] = {1.0};
-  EXPECT_THROW(tumble::io::write_fluid_checkpoint(file, bad), Error);
-  expect_same(tumble::io::read_fluid_checkpoint(file), good);
+  EXPECT_THROW(write_state(file, bad), Error);
+  expect_same(read_state(file), good);
   EXPECT_FALSE(fs::exists(file.string() + ".tmp"));
 }
