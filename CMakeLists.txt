@@ -45,7 +45,6 @@ target_compile_options(tumble_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshad
                                                  -Wno-sign-conversion)
 
 add_subdirectory(src/core)
-add_subdirectory(src/config)
 add_subdirectory(src/mesh)
 add_subdirectory(src/linalg)
 add_subdirectory(src/fem)
@@ -53,6 +52,7 @@ add_subdirectory(src/solvers)
 add_subdirectory(src/fluid)
 add_subdirectory(src/dem)
 add_subdirectory(src/coupling)
+add_subdirectory(src/config)  # above the numerical modules: reads into their settings
 add_subdirectory(src/io)
 add_subdirectory(src/app)
 

@@ -110,8 +110,8 @@ int main(int argc, char** argv) {
   try {
     for (const std::string& path : cases) {
       const tumble::config::CaseParams params = tumble::config::load_case(path);
-      auto system =
-          std::make_unique<DemSystem>(params.dem, tumble::dem::make_initial_particles(params));
+      auto system = std::make_unique<DemSystem>(
+          params.dem, tumble::dem::make_initial_particles(params.dem, params));
       for (long k = 0; k < warmup; ++k) system->step();
       const std::string name = std::to_string(system->particles().size());
       std::fprintf(stderr,

@@ -63,8 +63,8 @@ int main(int argc, char** argv) {
   fs.convection.delta_star = 0.1;
   tumble::fluid::NavierStokes fluid(h, fs);
 
-  tumble::config::DemParams dp;
-  tumble::config::MaterialParams m;
+  tumble::dem::DemParams dp;
+  tumble::dem::MaterialParams m;
   m.name = "nylon";
   m.youngs_modulus = 1e7;
   m.poisson_ratio = 0.3;

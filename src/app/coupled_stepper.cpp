@@ -105,7 +105,8 @@ coupling::CouplingSettings coupling_settings(const config::CouplingParams& c) {
 }
 
 CoupledStepper::CoupledStepper(const config::CaseParams& params) : params_(params), fluid_(params) {
-  dem_ = std::make_unique<dem::DemSystem>(params.dem, dem::make_initial_particles(params));
+  dem_ =
+      std::make_unique<dem::DemSystem>(params.dem, dem::make_initial_particles(params.dem, params));
   bounding_box(fluid_.hierarchy.finest(), mesh_lo_, mesh_hi_);
   check_particles_in_mesh(params, dem_->particles(), mesh_lo_, mesh_hi_);
   fluid_.make_solver();  // after the particle checks: the expensive part of the set-up

@@ -33,8 +33,8 @@ double fluid_velocity_scale(const config::CaseParams& p) {
 DemStepCheck check_dem_step(const config::CaseParams& p) {
   DemStepCheck out;
   if (!p.has_dem) return out;
-  const dem::StepLimit s =
-      dem::estimate_step_limit(p.dem, dem::make_initial_particles(p), fluid_velocity_scale(p));
+  const dem::StepLimit s = dem::estimate_step_limit(p.dem, dem::make_initial_particles(p.dem, p),
+                                                    fluid_velocity_scale(p));
   const int line = p.line_of("dem.dt");
   if (s.refused()) throw core::InputError(p.source_file, line, "dem.dt", s.refusal());
   const std::string where = line > 0 ? fmt::format("{}:{}", p.source_file, line) : p.source_file;

@@ -12,7 +12,7 @@
 namespace tumble::app {
 
 DemStepper::DemStepper(const config::CaseParams& params)
-    : params_(params), system_(params.dem, dem::make_initial_particles(params)) {}
+    : params_(params), system_(params.dem, dem::make_initial_particles(params.dem, params)) {}
 
 StepOutcome DemStepper::advance(double /*h: always dem.dt*/, double t_end) {
   system_.step();

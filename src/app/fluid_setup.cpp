@@ -7,8 +7,8 @@
 #include <cmath>
 #include <utility>
 
-#include "config/enum_names.hpp"
 #include "config/toml_reader.hpp"
+#include "core/enum_names.hpp"
 #include "core/error.hpp"
 #include "fluid/inflow_profiles.hpp"
 #include "solvers/iterative_solver.hpp"
@@ -170,10 +170,10 @@ std::string describe_tree(const solvers::SolverConfig& c, int levels, int indent
 std::string vec(const core::Vec3& v) { return fmt::format("({:g}, {:g}, {:g})", v.x, v.y, v.z); }
 
 std::string condition(const config::FluidBoundaryParams& b) {
-  std::string s(config::to_string(b.type));
+  std::string s(core::to_string(b.type));
   if (b.type == FluidBoundaryType::moving_wall) s += " velocity " + vec(b.velocity);
   if (b.type == FluidBoundaryType::inflow) {
-    s += fmt::format(" profile {}", config::to_string(b.profile));
+    s += fmt::format(" profile {}", core::to_string(b.profile));
     switch (b.profile) {
       case InflowProfile::constant:
         s += " velocity " + vec(b.velocity);
@@ -289,20 +289,20 @@ std::string fluid_report(const config::CaseParams& p, const FluidCase& c,
                   f.density, f.viscosity, f.viscosity / f.density,
                   f.convection ? "Navier-Stokes" : "Stokes", f.lumped_mass ? ", lumped mass" : "");
   out += fmt::format(
-      "{}  time: {}, dt = {:g} s{}, t_end = {:g} s{}\n", in, config::to_string(f.time.scheme),
+      "{}  time: {}, dt = {:g} s{}, t_end = {:g} s{}\n", in, core::to_string(f.time.scheme),
       f.time.dt, f.time.cfl ? fmt::format(" (limited by CFL {:g})", *f.time.cfl) : "", p.run.t_end,
       f.time.steady_tol ? fmt::format("; stops when the relative velocity change per step < {:g}",
                                       *f.time.steady_tol)
                         : "");
   const config::FluidStabilisationParams& st = f.stabilisation;
-  std::string stab(config::to_string(st.kind));
+  std::string stab(core::to_string(st.kind));
   if (st.kind == Stabilisation::streamline_diffusion)
-    stab += fmt::format(" delta* = {:g} (h {}, U {})", st.delta_star, config::to_string(st.local_h),
-                        config::to_string(st.velocity_scale));
+    stab += fmt::format(" delta* = {:g} (h {}, U {})", st.delta_star, core::to_string(st.local_h),
+                        core::to_string(st.velocity_scale));
   if (st.kind == Stabilisation::upwind)
     stab += fmt::format(" theta = {:g}", st.upwind_theta);
   else
-    stab += fmt::format(", {} form", config::to_string(st.form));
+    stab += fmt::format(", {} form", core::to_string(st.form));
   out += fmt::format("{}  stabilisation: {}\n", in, stab);
   out += fmt::format("{}  nonlinear: rel_tol {:g}, abs_tol {:g}, {}..{} iterations, damping {:g}\n",
                      in, f.nonlinear.rel_tol, f.nonlinear.abs_tol, f.nonlinear.min_iter,

@@ -5,7 +5,7 @@
 
 #include <utility>
 
-#include "config/enum_names.hpp"
+#include "core/enum_names.hpp"
 #include "core/error.hpp"
 #include "io/fluid_checkpoint.hpp"
 
@@ -39,7 +39,7 @@ io::FluidTimeStepping fluid_time_stepping(const config::CaseParams& params) {
   const config::FluidParams& fp = *params.fluid;
   io::FluidTimeStepping s;
   s.dt = fp.time.dt;
-  s.scheme = std::string(config::to_string(fp.time.scheme));
+  s.scheme = std::string(core::to_string(fp.time.scheme));
   s.cfl = fp.time.cfl.value_or(0.0);
   return s;
 }

@@ -32,7 +32,7 @@
 #include "app/mesh_setup.hpp"
 #include "app/simulation.hpp"
 #include "config/case_schema.hpp"
-#include "config/enum_names.hpp"
+#include "core/enum_names.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "dem/particle_init.hpp"
@@ -60,17 +60,17 @@ long long step_count(const config::CaseParams& p) {
   return static_cast<long long>(std::ceil(p.run.t_end / p.dem.dt - 0.5));
 }
 
-std::string wall_geometry(const config::WallParams& w) {
+std::string wall_geometry(const dem::WallParams& w) {
   auto v = [](const core::Vec3& x) { return fmt::format("({:g}, {:g}, {:g})", x.x, x.y, x.z); };
   switch (w.kind) {
-    case config::WallKind::plane:
+    case dem::WallKind::plane:
       return "point " + v(w.point) + ", normal " + v(w.normal);
-    case config::WallKind::box:
+    case dem::WallKind::box:
       return v(w.box_min) + " .. " + v(w.box_max);
-    case config::WallKind::cylinder:
+    case dem::WallKind::cylinder:
       return fmt::format("radius {:g}, axis {} through {}, particles {}", w.radius, v(w.axis),
                          v(w.point), w.inside ? "inside" : "outside");
-    case config::WallKind::revolution:
+    case dem::WallKind::revolution:
       return fmt::format("{} profile points, axis {} through {}, particles {}", w.profile.size(),
                          v(w.axis), v(w.point), w.inside ? "inside" : "outside");
   }
@@ -79,8 +79,8 @@ std::string wall_geometry(const config::WallParams& w) {
 
 /// The DEM part of `tumble check`: initial particles, materials, walls, contact laws, steps.
 std::string dem_summary(const config::CaseParams& p) {
-  const dem::ParticleSet particles = dem::make_initial_particles(p);
-  const config::DemParams& d = p.dem;
+  const dem::ParticleSet particles = dem::make_initial_particles(p.dem, p);
+  const dem::DemParams& d = p.dem;
   double r_min = particles.size() ? particles.radius[0] : 0.0, r_max = 0.0, mass = 0.0;
   for (std::size_t i = 0; i < particles.size(); ++i) {
     r_min = std::min(r_min, particles.radius[i]);
@@ -98,13 +98,13 @@ std::string dem_summary(const config::CaseParams& p) {
         m.friction_dynamic);
   out += fmt::format("  walls: {}\n", d.walls.size());
   for (const auto& w : d.walls)
-    out += fmt::format("    {} ({}, material {}): {}\n", w.name, config::to_string(w.kind),
+    out += fmt::format("    {} ({}, material {}): {}\n", w.name, core::to_string(w.kind),
                        w.material, wall_geometry(w));
   out += fmt::format("  contact: normal {}, damping {}, tangential {}, rolling {}\n",
-                     config::to_string(d.contact.normal), config::to_string(d.contact.damping),
-                     config::to_string(d.contact.tangential), config::to_string(d.contact.rolling));
+                     core::to_string(d.contact.normal), core::to_string(d.contact.damping),
+                     core::to_string(d.contact.tangential), core::to_string(d.contact.rolling));
   out += fmt::format("  time: dt = {:g} s, t_end = {:g} s, {} steps ({})\n", d.dt, p.run.t_end,
-                     step_count(p), config::to_string(d.integrator.kind));
+                     step_count(p), core::to_string(d.integrator.kind));
   return out;
 }
 
@@ -115,10 +115,10 @@ std::string coupling_summary(const config::CaseParams& p) {
   const bool lebedev = c.loads == coupling::LoadMethod::lebedev;
   std::string out = fmt::format(
       "  coupling: loads {} ({}), blends (P27) {} (P28) {}, element bins {}, drag {}\n",
-      config::to_string(c.loads),
+      core::to_string(c.loads),
       lebedev ? std::string("AP1, Lebedev 302 points on a sphere just outside the flagged elements")
               : fmt::format("AP2, staircase of element faces, {} traction",
-                            config::to_string(c.staircase_traction)),
+                            core::to_string(c.staircase_traction)),
       c.blend_inside ? "on" : "off",
       !c.blend_outside                                              ? "off"
       : c.outside_rule == coupling::OutsideRule::line_interpolation ? "line interpolation"

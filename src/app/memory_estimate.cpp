@@ -68,7 +68,9 @@ void check_memory(const config::CaseParams& params, const MemoryEstimate& e, dou
 
 MemoryEstimate check_case_memory(const config::CaseParams& params) {
   const auto particles =
-      params.has_dem ? static_cast<std::int64_t>(dem::make_initial_particles(params).size()) : 0;
+      params.has_dem
+          ? static_cast<std::int64_t>(dem::make_initial_particles(params.dem, params).size())
+          : 0;
   const MemoryEstimate e = estimate_memory(params, coarse_elements(params), particles);
   check_memory(params, e, machine_memory());
   return e;

@@ -9,7 +9,7 @@
 #include <set>
 #include <utility>
 
-#include "config/enum_names.hpp"
+#include "core/enum_names.hpp"
 #include "core/error.hpp"
 #include "mesh/box_generator.hpp"
 #include "mesh/dfg_channel_generator.hpp"
@@ -158,7 +158,7 @@ std::string mesh_report(const config::MeshParams& params, const mesh::MeshHierar
   for (const mesh::BoundaryPart& b : coarse.boundary_parts) parts.push_back(b.name);
   std::string out = fmt::format(
       "{}mesh: {}{}, {} refinement{}, {} level{}; boundary parts {}\n", indent,
-      config::to_string(params.kind),
+      core::to_string(params.kind),
       params.kind == config::MeshKind::gmsh ? " (" + params.gmsh.file + ")" : std::string(),
       params.refinements, params.refinements == 1 ? "" : "s", h.num_levels(),
       h.num_levels() == 1 ? "" : "s", name_list(parts));

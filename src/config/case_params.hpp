@@ -2,14 +2,14 @@
 #pragma once
 
 #include <cstdint>
-#include <map>
 #include <optional>
 #include <string>
 
 #include "config/coupling_params.hpp"
-#include "config/dem_params.hpp"
 #include "config/fluid_params.hpp"
 #include "config/mesh_params.hpp"
+#include "core/key_source.hpp"
+#include "dem/dem_settings.hpp"
 
 namespace tumble::config {
 
@@ -29,11 +29,13 @@ struct OutputParams {
   bool write_walls = true;        ///< wall geometry in the XDMF output
 };
 
-struct CaseParams {
-  std::string source_file;  ///< path of the case file as given
+/// The source (core::KeySource) is the case file as given and the line of every key and
+/// table read, by key path ("dem.materials[1].density", "dem.fill[0]"); filled by load_case,
+/// empty for programmatically built params.
+struct CaseParams : core::KeySource {
   RunParams run;
   OutputParams output;
-  DemParams dem;
+  dem::DemParams dem;
   /// False for a case without a [dem] table (allowed only with a [mesh] table: a fluid-only
   /// case, run by `tumble run` when it has a [fluid] table); `dem` then keeps its defaults
   /// and is not used.
@@ -42,18 +44,8 @@ struct CaseParams {
   std::optional<FluidParams> fluid;  ///< the [fluid] table, if present (needs [mesh])
   /// The [coupling] table (defaults when absent); used when coupled().
   CouplingParams coupling;
-  /// Case-file line of every key and table read, by key path ("dem.materials[1].density",
-  /// "dem.fill[0]"); filled by load_case, empty for programmatically built params.
-  std::map<std::string, int> key_lines;
-
   /// A coupled (fluid-particle) case: [dem], [mesh] and [fluid].
   bool coupled() const { return has_dem && fluid.has_value(); }
-
-  /// Line of a key path, or 0 when unknown.
-  int line_of(const std::string& key_path) const {
-    const auto it = key_lines.find(key_path);
-    return it == key_lines.end() ? 0 : it->second;
-  }
 };
 
 }  // namespace tumble::config

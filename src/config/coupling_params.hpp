@@ -4,38 +4,14 @@
 /// (AP1: Lebedev quadrature of the element-mean stress (P22)-(P23); AP2: staircase surface
 /// (P24)-(P25)), which velocity blends of (P27)-(P28) are used, the element bin size and the
 /// semi-implicit drag of the DEM sub-cycle.
-/// Plain data; the option enums are the coupling module's own (coupling/coupling_options.hpp),
-/// named here by their case-file spellings. src/app/coupled_stepper.cpp copies it into
+/// Plain data; the option enums are the coupling module's own (coupling/coupling_options.hpp,
+/// with their case-file spellings). src/app/coupled_stepper.cpp copies it into
 /// coupling::CouplingSettings.
 #pragma once
 
-#include <array>
-
-#include "config/enum_names.hpp"
 #include "coupling/coupling_options.hpp"
 
 namespace tumble::config {
-
-template <>
-struct EnumNames<coupling::LoadMethod> {
-  static constexpr std::array<EnumEntry<coupling::LoadMethod>, 2> entries{
-      {{"lebedev", coupling::LoadMethod::lebedev}, {"staircase", coupling::LoadMethod::staircase}}};
-};
-
-template <>
-struct EnumNames<coupling::StaircaseTraction> {
-  static constexpr std::array<EnumEntry<coupling::StaircaseTraction>, 3> entries{
-      {{"face_mean", coupling::StaircaseTraction::face_mean},
-       {"residual", coupling::StaircaseTraction::residual},
-       {"reaction", coupling::StaircaseTraction::reaction}}};
-};
-
-template <>
-struct EnumNames<coupling::OutsideRule> {
-  static constexpr std::array<EnumEntry<coupling::OutsideRule>, 2> entries{
-      {{"exp_blend", coupling::OutsideRule::exp_blend},
-       {"line_interpolation", coupling::OutsideRule::line_interpolation}}};
-};
 
 struct CouplingParams {
   /// AP1 (lebedev) or AP2 (staircase)

@@ -29,37 +29,37 @@ void check_box(TableReader& r, std::string_view max_key, const core::Vec3& lo,
                                   vec_text(hi), vec_text(lo)));
 }
 
-WallParams read_wall(TableReader& r, std::size_t index, const DemParams& dem) {
-  WallParams w;
+dem::WallParams read_wall(TableReader& r, std::size_t index, const dem::DemParams& dem) {
+  dem::WallParams w;
   w.line = r.line();
   w.name = r.string("name", fmt::format("wall{}", index));
-  w.kind = r.enumeration<WallKind>("kind", std::nullopt);
+  w.kind = r.enumeration<dem::WallKind>("kind", std::nullopt);
   w.material = r.string("material", std::nullopt);
   material_index(dem, r, "material", w.material);
   w.work_of_adhesion = r.number("work_of_adhesion", 0.0, non_negative());
   w.velocity = r.vec3("velocity", core::Vec3{});
   const std::string reason =
-      "not used by a wall of kind '" + std::string(config::to_string(w.kind)) + "'";
+      "not used by a wall of kind '" + std::string(core::to_string(w.kind)) + "'";
   switch (w.kind) {
-    case WallKind::plane:
+    case dem::WallKind::plane:
       r.reject({"box_min", "box_max", "axis", "radius", "inside", "profile"}, reason);
       w.point = r.vec3("point", std::nullopt);
       w.normal = nonzero_vec3(r, "normal", std::nullopt);
       break;
-    case WallKind::box:
+    case dem::WallKind::box:
       r.reject({"point", "normal", "axis", "radius", "inside", "profile"}, reason);
       w.box_min = r.vec3("box_min", std::nullopt);
       w.box_max = r.vec3("box_max", std::nullopt);
       check_box(r, "box_max", w.box_min, w.box_max);
       break;
-    case WallKind::cylinder:
+    case dem::WallKind::cylinder:
       r.reject({"normal", "box_min", "box_max", "profile"}, reason);
       w.point = r.vec3("point", core::Vec3{});
       w.axis = nonzero_vec3(r, "axis", core::Vec3{0, 0, 1});
       w.radius = r.number("radius", std::nullopt, positive());
       w.inside = r.boolean("inside", true);
       break;
-    case WallKind::revolution: {
+    case dem::WallKind::revolution: {
       r.reject({"normal", "box_min", "box_max", "radius"}, reason);
       w.point = r.vec3("point", core::Vec3{});
       w.axis = nonzero_vec3(r, "axis", core::Vec3{0, 0, 1});
@@ -81,10 +81,10 @@ WallParams read_wall(TableReader& r, std::size_t index, const DemParams& dem) {
   return w;
 }
 
-FillParams read_fill(TableReader& r, const DemParams& dem) {
-  FillParams f;
+dem::FillParams read_fill(TableReader& r, const dem::DemParams& dem) {
+  dem::FillParams f;
   f.line = r.line();
-  f.kind = r.enumeration<FillKind>("kind", FillKind::random);
+  f.kind = r.enumeration<dem::FillKind>("kind", dem::FillKind::random);
   f.region_min = r.vec3("region_min", std::nullopt);
   f.region_max = r.vec3("region_max", std::nullopt);
   check_box(r, "region_max", f.region_min, f.region_max);
@@ -95,8 +95,8 @@ FillParams read_fill(TableReader& r, const DemParams& dem) {
   material_index(dem, r, "material", f.material);
   f.velocity = r.vec3("velocity", core::Vec3{});
   f.seed = static_cast<unsigned>(r.integer("seed", 1, 0, 4'294'967'295LL));
-  if (f.kind == FillKind::lattice)
-    f.packing = r.enumeration<LatticePacking>("packing", LatticePacking::cubic);
+  if (f.kind == dem::FillKind::lattice)
+    f.packing = r.enumeration<dem::LatticePacking>("packing", dem::LatticePacking::cubic);
   else
     r.reject({"packing"}, "only used by kind = 'lattice'");
   r.finish();
@@ -120,11 +120,11 @@ FillParams read_fill(TableReader& r, const DemParams& dem) {
 
 }  // namespace
 
-void read_walls(TableReader& dem, DemParams& out) {
+void read_walls(TableReader& dem, dem::DemParams& out) {
   std::vector<TableReader> walls = dem.tables("walls");
   for (std::size_t i = 0; i < walls.size(); ++i) {
-    WallParams w = read_wall(walls[i], i, out);
-    for (const WallParams& other : out.walls)
+    dem::WallParams w = read_wall(walls[i], i, out);
+    for (const dem::WallParams& other : out.walls)
       if (other.name == w.name)
         walls[i].fail("name",
                       fmt::format("wall '{}' is already defined at line {}", w.name, other.line));
@@ -132,10 +132,10 @@ void read_walls(TableReader& dem, DemParams& out) {
   }
 }
 
-void read_particle_sources(TableReader& dem, DemParams& out) {
+void read_particle_sources(TableReader& dem, dem::DemParams& out) {
   TableReader p = dem.table("particles");
   if (p.present()) {
-    ParticleFileParams file;
+    dem::ParticleFileParams file;
     file.path = p.string("file", std::nullopt);
     file.line = p.line_of("file");
     p.finish();

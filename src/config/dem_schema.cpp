@@ -11,8 +11,8 @@
 
 namespace tumble::config {
 
-const KeyTable<DemParams>& dem_keys() {
-  using D = DemParams;
+const KeyTable<dem::DemParams>& dem_keys() {
+  using D = dem::DemParams;
   static const KeyTable<D> keys = {
       number_key("dt", &D::dt, Need::required, positive(), "DEM time step dt_D [s]"),
       vec3_key("gravity", &D::gravity, Need::defaulted, "body acceleration b in (P3) [m/s^2]"),
@@ -25,8 +25,8 @@ const KeyTable<DemParams>& dem_keys() {
   return keys;
 }
 
-const KeyTable<ContactModelParams>& contact_keys() {
-  using C = ContactModelParams;
+const KeyTable<dem::ContactModelParams>& contact_keys() {
+  using C = dem::ContactModelParams;
   static const KeyTable<C> keys = {
       enum_key("normal", &C::normal, "Hertz + JKR adhesion (P7)-(P12)"),
       enum_key("damping", &C::damping, "viscous normal force (P13)"),
@@ -36,8 +36,8 @@ const KeyTable<ContactModelParams>& contact_keys() {
   return keys;
 }
 
-const KeyTable<IntegratorParams>& integrator_keys() {
-  using I = IntegratorParams;
+const KeyTable<dem::IntegratorParams>& integrator_keys() {
+  using I = dem::IntegratorParams;
   static const KeyTable<I> keys = {
       enum_key("kind", &I::kind, "Gear predictor-corrector or velocity Verlet"),
       integer_key("gear_order_translation", &I::gear_order_translation, Need::defaulted, 3, 5,
@@ -48,8 +48,8 @@ const KeyTable<IntegratorParams>& integrator_keys() {
   return keys;
 }
 
-const KeyTable<NeighbourParams>& neighbour_keys() {
-  using N = NeighbourParams;
+const KeyTable<dem::NeighbourParams>& neighbour_keys() {
+  using N = dem::NeighbourParams;
   static const KeyTable<N> keys = {
       number_key("skin", &N::skin, Need::defaulted, non_negative(),
                  "Verlet skin v_d [m]; 0 = 0.1 x the largest particle diameter"),
@@ -60,8 +60,8 @@ const KeyTable<NeighbourParams>& neighbour_keys() {
   return keys;
 }
 
-const KeyTable<MaterialParams>& material_keys() {
-  using M = MaterialParams;
+const KeyTable<dem::MaterialParams>& material_keys() {
+  using M = dem::MaterialParams;
   static const KeyTable<M> keys = {
       string_key("name", &M::name, "material name (unique)", Need::required),
       number_key("youngs_modulus", &M::youngs_modulus, Need::required, positive(), "E [Pa]"),
@@ -94,36 +94,36 @@ namespace tumble::config::schema {
 
 namespace {
 
-void read_contact(TableReader r, ContactModelParams& c) {
+void read_contact(TableReader r, dem::ContactModelParams& c) {
   read_keys(r, contact_keys(), c);
   r.finish();
-  if (c.normal == NormalLaw::none) {
+  if (c.normal == dem::NormalLaw::none) {
     // Damping (P13) needs the contact radius, friction (P15) and rolling (P20) the normal force.
     std::string on;
     auto slot = [&](bool active, const char* name) {
       if (active) on += (on.empty() ? "" : ", ") + std::string(name);
     };
-    slot(c.damping != NormalDamping::none, "damping");
-    slot(c.tangential != TangentialLaw::none, "tangential");
-    slot(c.rolling != RollingLaw::none, "rolling");
+    slot(c.damping != dem::NormalDamping::none, "damping");
+    slot(c.tangential != dem::TangentialLaw::none, "tangential");
+    slot(c.rolling != dem::RollingLaw::none, "rolling");
     if (!on.empty())
       r.fail("normal", "'none' leaves no normal force, but the slots " + on +
                            " depend on it: set them to 'none' as well");
   }
 }
 
-void read_integrator(TableReader r, IntegratorParams& g) {
+void read_integrator(TableReader r, dem::IntegratorParams& g) {
   read_keys(r, integrator_keys(), g);
   r.finish();
 }
 
-void read_neighbours(TableReader r, NeighbourParams& n) {
+void read_neighbours(TableReader r, dem::NeighbourParams& n) {
   read_keys(r, neighbour_keys(), n);
   r.finish();
 }
 
-MaterialParams read_material(TableReader r, const ContactModelParams& c) {
-  MaterialParams m;
+dem::MaterialParams read_material(TableReader r, const dem::ContactModelParams& c) {
+  dem::MaterialParams m;
   m.line = r.line();
   read_keys(r, material_keys(), m);
   r.finish();
@@ -135,18 +135,18 @@ MaterialParams read_material(TableReader r, const ContactModelParams& c) {
                        r.has("friction_static") ? "" : " (default)"));
   }
   // The spring-slider laws divide by their stiffness in the slip branch ((P16), (P21)).
-  if (c.tangential != TangentialLaw::none && !(m.tangential_stiffness > 0))
+  if (c.tangential != dem::TangentialLaw::none && !(m.tangential_stiffness > 0))
     r.fail("tangential_stiffness",
            "must be > 0 when dem.contact.tangential = 'spring_coulomb' (or switch it to 'none')");
-  if (c.rolling != RollingLaw::none && !(m.rolling_stiffness > 0))
+  if (c.rolling != dem::RollingLaw::none && !(m.rolling_stiffness > 0))
     r.fail("rolling_stiffness",
            "must be > 0 when dem.contact.rolling = 'spring_slider' (or switch it to 'none')");
   return m;
 }
 
-void read_adhesion(TableReader& dem, DemParams& out) {
+void read_adhesion(TableReader& dem, dem::DemParams& out) {
   for (TableReader r : dem.tables("adhesion")) {
-    AdhesionParams a;
+    dem::AdhesionParams a;
     a.line = r.line();
     const std::vector<std::string> names = r.strings("materials", 2);
     material_index(out, r, "materials", names[0]);
@@ -155,7 +155,7 @@ void read_adhesion(TableReader& dem, DemParams& out) {
     a.material_b = names[1];
     a.work_of_adhesion = r.number("work_of_adhesion", std::nullopt, non_negative());
     r.finish();
-    for (const AdhesionParams& b : out.adhesion) {
+    for (const dem::AdhesionParams& b : out.adhesion) {
       const bool same = (a.material_a == b.material_a && a.material_b == b.material_b) ||
                         (a.material_a == b.material_b && a.material_b == b.material_a);
       if (same)
@@ -168,7 +168,7 @@ void read_adhesion(TableReader& dem, DemParams& out) {
 
 }  // namespace
 
-int material_index(const DemParams& dem, TableReader& r, std::string_view key,
+int material_index(const dem::DemParams& dem, TableReader& r, std::string_view key,
                    const std::string& name) {
   std::vector<std::string> names;
   for (std::size_t i = 0; i < dem.materials.size(); ++i) {
@@ -183,7 +183,7 @@ int material_index(const DemParams& dem, TableReader& r, std::string_view key,
                   (guess.empty() ? "" : " (did you mean '" + guess + "'?)"));
 }
 
-void read_dem(TableReader& d, DemParams& out) {
+void read_dem(TableReader& d, dem::DemParams& out) {
   read_keys(d, dem_keys(), out);
   for (int c = 0; c < 3; ++c)
     if (!(out.domain_max[c] > out.domain_min[c]))
@@ -194,8 +194,8 @@ void read_dem(TableReader& d, DemParams& out) {
   read_neighbours(d.table("neighbours"), out.neighbours);
 
   for (TableReader r : d.tables("materials")) {
-    MaterialParams m = read_material(r, out.contact);
-    for (const MaterialParams& other : out.materials)
+    dem::MaterialParams m = read_material(r, out.contact);
+    for (const dem::MaterialParams& other : out.materials)
       if (other.name == m.name)
         r.fail("name",
                fmt::format("material '{}' is already defined at line {}", m.name, other.line));

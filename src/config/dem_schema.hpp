@@ -6,19 +6,19 @@
 #include <string>
 #include <vector>
 
-#include "config/dem_params.hpp"
 #include "config/toml_reader.hpp"
+#include "dem/dem_settings.hpp"
 
 namespace tumble::config::schema {
 
 /// Reads the whole [dem] table (including walls, fills, ...) and finishes it.
-void read_dem(TableReader& dem, DemParams& out);
+void read_dem(TableReader& dem, dem::DemParams& out);
 
 /// Index of the material called `name`, or fails on `key` of `r` with the defined names.
-int material_index(const DemParams& dem, TableReader& r, std::string_view key,
+int material_index(const dem::DemParams& dem, TableReader& r, std::string_view key,
                    const std::string& name);
 
-void read_walls(TableReader& dem, DemParams& out);
-void read_particle_sources(TableReader& dem, DemParams& out);
+void read_walls(TableReader& dem, dem::DemParams& out);
+void read_particle_sources(TableReader& dem, dem::DemParams& out);
 
 }  // namespace tumble::config::schema

@@ -13,9 +13,9 @@
 #include <string>
 
 #include "config/case_schema.hpp"
-#include "config/enum_names.hpp"
 #include "config/key_tables.hpp"
 #include "config/toml_writer.hpp"
+#include "core/enum_names.hpp"
 
 namespace tumble::config {
 
@@ -33,12 +33,12 @@ struct Writer {
   void kv(const std::string& k, const std::string& v) { out += k + " = " + v + "\n"; }
 };
 
-void write_material(Writer& w, const MaterialParams& m) {
+void write_material(Writer& w, const dem::MaterialParams& m) {
   w.header("[[dem.materials]]");
   w.out += write_keys(material_keys(), m);
 }
 
-void write_wall(Writer& w, const WallParams& wall) {
+void write_wall(Writer& w, const dem::WallParams& wall) {
   w.header("[[dem.walls]]");
   w.kv("name", str(wall.name));
   w.kv("kind", name(wall.kind));
@@ -46,21 +46,21 @@ void write_wall(Writer& w, const WallParams& wall) {
   w.kv("work_of_adhesion", num(wall.work_of_adhesion));
   w.kv("velocity", vec(wall.velocity));
   switch (wall.kind) {
-    case WallKind::plane:
+    case dem::WallKind::plane:
       w.kv("point", vec(wall.point));
       w.kv("normal", vec(wall.normal));
       break;
-    case WallKind::box:
+    case dem::WallKind::box:
       w.kv("box_min", vec(wall.box_min));
       w.kv("box_max", vec(wall.box_max));
       break;
-    case WallKind::cylinder:
+    case dem::WallKind::cylinder:
       w.kv("point", vec(wall.point));
       w.kv("axis", vec(wall.axis));
       w.kv("radius", num(wall.radius));
       w.kv("inside", boolean(wall.inside));
       break;
-    case WallKind::revolution: {
+    case dem::WallKind::revolution: {
       w.kv("point", vec(wall.point));
       w.kv("axis", vec(wall.axis));
       w.kv("inside", boolean(wall.inside));
@@ -73,10 +73,10 @@ void write_wall(Writer& w, const WallParams& wall) {
   }
 }
 
-void write_fill(Writer& w, const FillParams& f) {
+void write_fill(Writer& w, const dem::FillParams& f) {
   w.header("[[dem.fill]]");
   w.kv("kind", name(f.kind));
-  if (f.kind == FillKind::lattice) w.kv("packing", name(f.packing));
+  if (f.kind == dem::FillKind::lattice) w.kv("packing", name(f.packing));
   w.kv("region_min", vec(f.region_min));
   w.kv("region_max", vec(f.region_max));
   w.kv("count", std::to_string(f.count));
@@ -89,7 +89,7 @@ void write_fill(Writer& w, const FillParams& f) {
 
 /// [dem] and its sub-tables.
 void write_dem(Writer& w, const CaseParams& p) {
-  const DemParams& d = p.dem;
+  const dem::DemParams& d = p.dem;
   w.header("[dem]");
   w.out += write_keys(dem_keys(), d);
 
@@ -102,13 +102,13 @@ void write_dem(Writer& w, const CaseParams& p) {
   w.header("[dem.neighbours]");
   w.out += write_keys(neighbour_keys(), d.neighbours);
 
-  for (const MaterialParams& m : d.materials) write_material(w, m);
-  for (const AdhesionParams& a : d.adhesion) {
+  for (const dem::MaterialParams& m : d.materials) write_material(w, m);
+  for (const dem::AdhesionParams& a : d.adhesion) {
     w.header("[[dem.adhesion]]");
     w.kv("materials", "[" + str(a.material_a) + ", " + str(a.material_b) + "]");
     w.kv("work_of_adhesion", num(a.work_of_adhesion));
   }
-  for (const WallParams& wall : d.walls) write_wall(w, wall);
+  for (const dem::WallParams& wall : d.walls) write_wall(w, wall);
   if (d.particle_file) {
     // Absolute, so that the file also reads correctly from the output folder.
     namespace fs = std::filesystem;
@@ -117,7 +117,7 @@ void write_dem(Writer& w, const CaseParams& p) {
     w.header("[dem.particles]");
     w.kv("file", str(file.string()));
   }
-  for (const FillParams& f : d.fills) write_fill(w, f);
+  for (const dem::FillParams& f : d.fills) write_fill(w, f);
 
   w.header("[dem.track]");
   std::string ids;

@@ -16,68 +16,44 @@
 #include <string>
 #include <vector>
 
-#include "config/enum_names.hpp"
+#include "core/enum_names.hpp"
 #include "core/vec3.hpp"
 #include "fem/convection_options.hpp"
 #include "fluid/time_scheme.hpp"
 #include "solvers/solver_config.hpp"
 
+/// The case-file spellings of the [fluid.stabilisation] kind, local_h, velocity_scale and
+/// form (core/enum_names.hpp), named here for the enums of fem/convection_options.hpp. The
+/// case file offers the advective and the skew-symmetric form (not the divergence-corrected
+/// one of fem/convection.hpp).
+namespace tumble::fem {
+constexpr core::EnumNames<ConvectionOptions::Stabilisation> enum_names(
+    ConvectionOptions::Stabilisation) {
+  return {{"streamline_diffusion", ConvectionOptions::Stabilisation::streamline_diffusion},
+          {"upwind", ConvectionOptions::Stabilisation::upwind},
+          {"none", ConvectionOptions::Stabilisation::none}};
+}
+constexpr auto enum_names(ConvectionOptions::LocalH) {
+  return core::in_order<ConvectionOptions::LocalH>({"ray", "volume"});
+}
+constexpr auto enum_names(ConvectionOptions::Form) {
+  return core::in_order<ConvectionOptions::Form>({"advective", "skew_symmetric"});
+}
+constexpr auto enum_names(ConvectionOptions::VelocityScale) {
+  return core::in_order<ConvectionOptions::VelocityScale>({"domain_max", "element"});
+}
+}  // namespace tumble::fem
+
 namespace tumble::config {
 
 enum class FluidBoundaryType { no_slip, moving_wall, inflow, outflow };
+constexpr auto enum_names(FluidBoundaryType) {
+  return core::in_order<FluidBoundaryType>({"no_slip", "moving_wall", "inflow", "outflow"});
+}
 enum class InflowProfile { constant, dfg, poiseuille_tube };
-
-/// The time scheme (fluid/time_scheme.hpp).
-template <>
-struct EnumNames<fluid::TimeScheme> {
-  static constexpr std::array<EnumEntry<fluid::TimeScheme>, 3> entries{
-      {{"fractional_step_theta", fluid::TimeScheme::fractional_step_theta},
-       {"crank_nicolson", fluid::TimeScheme::crank_nicolson},
-       {"backward_euler", fluid::TimeScheme::backward_euler}}};
-};
-/// [fluid.stabilisation] kind, local_h, velocity_scale and form (fem/convection_options.hpp).
-template <>
-struct EnumNames<fem::ConvectionOptions::Stabilisation> {
-  static constexpr std::array<EnumEntry<fem::ConvectionOptions::Stabilisation>, 3> entries{
-      {{"streamline_diffusion", fem::ConvectionOptions::Stabilisation::streamline_diffusion},
-       {"upwind", fem::ConvectionOptions::Stabilisation::upwind},
-       {"none", fem::ConvectionOptions::Stabilisation::none}}};
-};
-template <>
-struct EnumNames<fem::ConvectionOptions::LocalH> {
-  static constexpr std::array<EnumEntry<fem::ConvectionOptions::LocalH>, 2> entries{
-      {{"ray", fem::ConvectionOptions::LocalH::ray},
-       {"volume", fem::ConvectionOptions::LocalH::volume}}};
-};
-/// The case file offers the advective and the skew-symmetric form (not the
-/// divergence-corrected one of fem/convection.hpp).
-template <>
-struct EnumNames<fem::ConvectionOptions::Form> {
-  static constexpr std::array<EnumEntry<fem::ConvectionOptions::Form>, 2> entries{
-      {{"advective", fem::ConvectionOptions::Form::advective},
-       {"skew_symmetric", fem::ConvectionOptions::Form::skew_symmetric}}};
-};
-template <>
-struct EnumNames<fem::ConvectionOptions::VelocityScale> {
-  static constexpr std::array<EnumEntry<fem::ConvectionOptions::VelocityScale>, 2> entries{
-      {{"domain_max", fem::ConvectionOptions::VelocityScale::domain_max},
-       {"element", fem::ConvectionOptions::VelocityScale::element}}};
-};
-template <>
-struct EnumNames<FluidBoundaryType> {
-  static constexpr std::array<EnumEntry<FluidBoundaryType>, 4> entries{
-      {{"no_slip", FluidBoundaryType::no_slip},
-       {"moving_wall", FluidBoundaryType::moving_wall},
-       {"inflow", FluidBoundaryType::inflow},
-       {"outflow", FluidBoundaryType::outflow}}};
-};
-template <>
-struct EnumNames<InflowProfile> {
-  static constexpr std::array<EnumEntry<InflowProfile>, 3> entries{
-      {{"constant", InflowProfile::constant},
-       {"dfg", InflowProfile::dfg},
-       {"poiseuille_tube", InflowProfile::poiseuille_tube}}};
-};
+constexpr auto enum_names(InflowProfile) {
+  return core::in_order<InflowProfile>({"constant", "dfg", "poiseuille_tube"});
+}
 
 /// [fluid.time]
 struct FluidTimeParams {

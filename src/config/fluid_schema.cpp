@@ -49,7 +49,7 @@ void read_time(TableReader r, FluidTimeParams& t) {
 void read_stabilisation(TableReader r, FluidStabilisationParams& s) {
   s.kind = r.enumeration<Conv::Stabilisation>("kind", Conv::Stabilisation::upwind);
   const std::string not_kind =
-      "not used with kind = '" + std::string(config::to_string(s.kind)) + "'";
+      "not used with kind = '" + std::string(core::to_string(s.kind)) + "'";
   if (s.kind == Conv::Stabilisation::streamline_diffusion) {
     s.delta_star = r.number("delta_star", 0.1, non_negative());
     s.local_h = r.enumeration<Conv::LocalH>("local_h", Conv::LocalH::ray);
@@ -91,7 +91,7 @@ FluidBoundaryParams read_boundary(TableReader r) {
   b.part = r.string("part", std::nullopt);
   b.type = r.enumeration<FluidBoundaryType>("type", std::nullopt);
   const std::string of_type =
-      "not used by a boundary of type '" + std::string(config::to_string(b.type)) + "'";
+      "not used by a boundary of type '" + std::string(core::to_string(b.type)) + "'";
   switch (b.type) {
     case FluidBoundaryType::no_slip:
     case FluidBoundaryType::outflow:
@@ -107,7 +107,7 @@ FluidBoundaryParams read_boundary(TableReader r) {
     case FluidBoundaryType::inflow: {
       b.profile = r.enumeration<InflowProfile>("profile", std::nullopt);
       const std::string of_profile =
-          "not used by an inflow profile '" + std::string(config::to_string(b.profile)) + "'";
+          "not used by an inflow profile '" + std::string(core::to_string(b.profile)) + "'";
       if (b.profile == InflowProfile::constant) {
         for (std::string_view k : kProfileKeys) r.reject({k}, of_profile);
         b.velocity = r.vec3("velocity", std::nullopt);

@@ -17,9 +17,9 @@
 #include <utility>
 #include <vector>
 
-#include "config/enum_names.hpp"
 #include "config/toml_reader.hpp"
 #include "config/toml_writer.hpp"
+#include "core/enum_names.hpp"
 
 namespace tumble::config {
 
@@ -116,13 +116,13 @@ Key<S> vec3_key(std::string_view name, core::Vec3 S::*m, Need need, std::string_
           {}};
 }
 
-/// An enum key: one of the spellings of EnumNames<E>.
-template <class S, NamedEnum E>
+/// An enum key: one of the spellings of E (core/enum_names.hpp).
+template <class S, core::NamedEnum E>
 Key<S> enum_key(std::string_view name, E S::*m, std::string_view doc) {
   const E def = S{}.*m;
   return {name,
           toml_text::name(def),
-          allowed_names<E>(),
+          core::allowed_names<E>(),
           doc,
           [=](TableReader& r, S& s) { s.*m = r.enumeration<E>(name, def); },
           [=](const S& s) { return toml_text::name(s.*m); },

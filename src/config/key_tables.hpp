@@ -19,10 +19,10 @@ const KeyTable<FluidParams>& fluid_keys();
 
 /// The top-level keys of [dem], [dem.contact], [dem.integrator], [dem.neighbours] and
 /// [[dem.materials]] (dem_schema.cpp; the cross-checks stay in the reader).
-const KeyTable<DemParams>& dem_keys();
-const KeyTable<ContactModelParams>& contact_keys();
-const KeyTable<IntegratorParams>& integrator_keys();
-const KeyTable<NeighbourParams>& neighbour_keys();
-const KeyTable<MaterialParams>& material_keys();
+const KeyTable<dem::DemParams>& dem_keys();
+const KeyTable<dem::ContactModelParams>& contact_keys();
+const KeyTable<dem::IntegratorParams>& integrator_keys();
+const KeyTable<dem::NeighbourParams>& neighbour_keys();
+const KeyTable<dem::MaterialParams>& material_keys();
 
 }  // namespace tumble::config

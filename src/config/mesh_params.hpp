@@ -10,21 +10,16 @@
 #include <string>
 #include <vector>
 
-#include "config/enum_names.hpp"
+#include "core/enum_names.hpp"
 #include "core/vec3.hpp"
 
 namespace tumble::config {
 
 enum class MeshKind { box, tube, dfg_channel, gmsh };
 
-template <>
-struct EnumNames<MeshKind> {
-  static constexpr std::array<EnumEntry<MeshKind>, 4> entries{
-      {{"box", MeshKind::box},
-       {"tube", MeshKind::tube},
-       {"dfg_channel", MeshKind::dfg_channel},
-       {"gmsh", MeshKind::gmsh}}};
-};
+constexpr auto enum_names(MeshKind) {
+  return core::in_order<MeshKind>({"box", "tube", "dfg_channel", "gmsh"});
+}
 
 /// kind = "box": the axis-aligned box [lower, upper] in cells[0] x cells[1] x cells[2] equal
 /// hexahedra (mesh/box_generator.hpp).

@@ -33,7 +33,7 @@ constexpr std::int64_t kMaxCount = 1 << 20;
 
 void reject_other_kinds(TableReader& r, MeshKind kind, const std::vector<std::string_view>& own) {
   const std::string reason =
-      "not used by a mesh of kind '" + std::string(config::to_string(kind)) + "'";
+      "not used by a mesh of kind '" + std::string(core::to_string(kind)) + "'";
   for (const auto* keys : {&kBoxKeys, &kTubeKeys, &kDfgKeys, &kGmshKeys})
     for (std::string_view k : *keys)
       if (std::find(own.begin(), own.end(), k) == own.end()) r.reject({k}, reason);

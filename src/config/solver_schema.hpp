@@ -12,35 +12,24 @@
 #include <string>
 #include <string_view>
 
-#include "config/enum_names.hpp"
 #include "config/toml_reader.hpp"
+#include "core/enum_names.hpp"
 #include "solvers/solver_config.hpp"
 
-namespace tumble::config {
+/// The case-file spellings of the solver tables' type, cycle and variant
+/// (core/enum_names.hpp), named here for the enums of the solvers module.
+namespace tumble::solvers {
+constexpr auto enum_names(SolverType) {
+  return core::in_order<SolverType>(
+      {"cg", "bicgstab", "multigrid", "jacobi", "ssor", "ilu0", "umfpack"});
+}
+constexpr auto enum_names(CycleType) { return core::in_order<CycleType>({"V", "F", "W"}); }
+constexpr auto enum_names(SsorVariant) {
+  return core::in_order<SsorVariant>({"symmetric", "forward", "backward"});
+}
+}  // namespace tumble::solvers
 
-template <>
-struct EnumNames<solvers::SolverType> {
-  static constexpr std::array<EnumEntry<solvers::SolverType>, 7> entries{
-      {{"cg", solvers::SolverType::cg},
-       {"bicgstab", solvers::SolverType::bicgstab},
-       {"multigrid", solvers::SolverType::multigrid},
-       {"jacobi", solvers::SolverType::jacobi},
-       {"ssor", solvers::SolverType::ssor},
-       {"ilu0", solvers::SolverType::ilu0},
-       {"umfpack", solvers::SolverType::umfpack}}};
-};
-template <>
-struct EnumNames<solvers::CycleType> {
-  static constexpr std::array<EnumEntry<solvers::CycleType>, 3> entries{
-      {{"V", solvers::CycleType::V}, {"F", solvers::CycleType::F}, {"W", solvers::CycleType::W}}};
-};
-template <>
-struct EnumNames<solvers::SsorVariant> {
-  static constexpr std::array<EnumEntry<solvers::SsorVariant>, 3> entries{
-      {{"symmetric", solvers::SsorVariant::symmetric},
-       {"forward", solvers::SsorVariant::forward},
-       {"backward", solvers::SsorVariant::backward}}};
-};
+namespace tumble::config {
 
 /// Reads a solver table (the reader of e.g. [fluid.pressure.solver]), including finish().
 solvers::SolverConfig read_solver_config(TableReader& r,

@@ -16,7 +16,7 @@
 #include <string_view>
 #include <vector>
 
-#include "config/enum_names.hpp"
+#include "core/enum_names.hpp"
 #include "core/vec3.hpp"
 
 namespace tumble::config {
@@ -78,15 +78,15 @@ class TableReader {
   /// An array of [a, b] number pairs, e.g. a profile table.
   std::vector<std::array<double, 2>> pairs(std::string_view key);
 
-  template <NamedEnum E>
+  template <core::NamedEnum E>
   E enumeration(std::string_view key, std::optional<E> def) {
     const std::string name =
-        def ? string(key, std::string(config::to_string(*def))) : string(key, std::nullopt);
-    if (const auto e = enum_from_string<E>(name)) return *e;
+        def ? string(key, std::string(core::to_string(*def))) : string(key, std::nullopt);
+    if (const auto e = core::enum_from_string<E>(name)) return *e;
     std::vector<std::string> names;
-    for (const auto& entry : EnumNames<E>::entries) names.emplace_back(entry.first);
+    for (const auto& entry : core::names_of<E>()) names.emplace_back(entry.first);
     const std::string guess = closest_match(name, names);
-    fail(key, "unknown value '" + name + "'; allowed: " + allowed_names<E>() +
+    fail(key, "unknown value '" + name + "'; allowed: " + core::allowed_names<E>() +
                   (guess.empty() ? "" : " (did you mean '" + guess + "'?)"));
   }
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-#include "config/enum_names.hpp"
+#include "core/enum_names.hpp"
 #include "core/vec3.hpp"
 
 namespace tumble::config::toml_text {
@@ -20,9 +20,9 @@ std::string vec(const core::Vec3& v);
 std::string boolean(bool b);
 
 /// The quoted case-file spelling of an enum value.
-template <NamedEnum E>
+template <core::NamedEnum E>
 std::string name(E e) {
-  return str(std::string(config::to_string(e)));
+  return str(std::string(core::to_string(e)));
 }
 
 /// A TOML key: bare when it can be, quoted otherwise.

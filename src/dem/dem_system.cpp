@@ -9,7 +9,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "config/enum_names.hpp"
 #include "core/error.hpp"
 #include "dem/particle_init.hpp"
 
@@ -100,7 +99,7 @@ inline bool may_interact(double overlap, const ContactHistory& h) {
 
 }  // namespace
 
-DemSystem::DemSystem(const config::DemParams& params, ParticleSet particles)
+DemSystem::DemSystem(const DemParams& params, ParticleSet particles)
     : params_(params),
       particles_(std::move(particles)),
       walls_(make_wall_surfaces(params)),
@@ -342,9 +341,9 @@ std::string DemSystem::check_compatible(const DemState& s) const {
   if (s.wall_surface_count != walls_.size())
     return fmt::format("wall surface count differs: {} in the checkpoint, {} in the case",
                        s.wall_surface_count, walls_.size());
-  const config::IntegratorParams& ip = params_.integrator;
-  auto describe = [](config::IntegratorKind kind, int kt, int kr) {
-    if (kind == config::IntegratorKind::velocity_verlet) return std::string("velocity_verlet");
+  const IntegratorParams& ip = params_.integrator;
+  auto describe = [](IntegratorKind kind, int kt, int kr) {
+    if (kind == IntegratorKind::velocity_verlet) return std::string("velocity_verlet");
     return fmt::format("gear with orders {}/{} (translation/rotation)", kt, kr);
   };
   const std::string here = describe(ip.kind, ip.gear_order_translation, ip.gear_order_rotation);

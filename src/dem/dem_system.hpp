@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "config/dem_params.hpp"
 #include "core/timer.hpp"
 #include "dem/contact/contact_model.hpp"
 #include "dem/contact/pair_table.hpp"
+#include "dem/dem_settings.hpp"
 #include "dem/integrator.hpp"
 #include "dem/neighbour_list.hpp"
 #include "dem/particle_set.hpp"
@@ -59,7 +59,7 @@ struct DemState {
 
 class DemSystem {
  public:
-  DemSystem(const config::DemParams& params, ParticleSet particles);
+  DemSystem(const DemParams& params, ParticleSet particles);
 
   /// One step of size dt_D (params.dt).
   void step();
@@ -106,7 +106,7 @@ class DemSystem {
  private:
   void rebuild_lists();
 
-  config::DemParams params_;
+  DemParams params_;
   ParticleSet particles_;
   std::vector<WallSurface> walls_;
   contact::PairTable pair_table_;

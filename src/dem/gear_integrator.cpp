@@ -297,7 +297,7 @@ Vec3 GearIntegrator::rotation_derivative(std::size_t i, int n) const {
 IntegratorState GearIntegrator::save_state() const {
   if (dt_ == 0) throw core::Error("Gear integrator: save_state() before start()");
   IntegratorState s;
-  s.kind = config::IntegratorKind::gear;
+  s.kind = IntegratorKind::gear;
   s.order_translation = kt_;
   s.order_rotation = kr_;
   s.dt = dt_;
@@ -308,7 +308,7 @@ IntegratorState GearIntegrator::save_state() const {
 }
 
 void GearIntegrator::restore_state(const IntegratorState& s, std::size_t n) {
-  if (s.kind != config::IntegratorKind::gear)
+  if (s.kind != IntegratorKind::gear)
     throw core::Error("Gear integrator: cannot restore the state of another integrator kind");
   if (s.order_translation != kt_ || s.order_rotation != kr_) {
     throw core::Error("Gear integrator: state of orders " + std::to_string(s.order_translation) +

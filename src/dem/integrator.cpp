@@ -1,4 +1,4 @@
-/// make_integrator: the one place that maps config::IntegratorParams to an integrator.
+/// make_integrator: the one place that maps IntegratorParams to an integrator.
 #include "dem/integrator.hpp"
 
 #include "core/error.hpp"
@@ -7,12 +7,12 @@
 
 namespace tumble::dem {
 
-std::unique_ptr<TimeIntegrator> make_integrator(const config::IntegratorParams& p) {
+std::unique_ptr<TimeIntegrator> make_integrator(const IntegratorParams& p) {
   switch (p.kind) {
-    case config::IntegratorKind::gear:
+    case IntegratorKind::gear:
       // The constructor validates both orders (3..5) and throws core::Error otherwise.
       return std::make_unique<GearIntegrator>(p.gear_order_translation, p.gear_order_rotation);
-    case config::IntegratorKind::velocity_verlet:
+    case IntegratorKind::velocity_verlet:
       return std::make_unique<VelocityVerlet>();
   }
   throw core::Error("make_integrator: unknown integrator kind");

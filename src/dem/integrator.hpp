@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "config/dem_params.hpp"
+#include "dem/dem_settings.hpp"
 #include "dem/particle_set.hpp"
 
 namespace tumble::dem {
@@ -66,7 +66,7 @@ struct IntegratorArray {
 /// "rotation_j") for step `dt`; velocity Verlet: "acceleration" and "angular_acceleration"
 /// (orders 0, dt unused).
 struct IntegratorState {
-  config::IntegratorKind kind = config::IntegratorKind::gear;
+  IntegratorKind kind = IntegratorKind::gear;
   int order_translation = 0;
   int order_rotation = 0;
   double dt = 0;
@@ -110,6 +110,6 @@ class TimeIntegrator {
 };
 
 /// Builds the integrator a case asks for. Throws core::Error for a Gear order outside 3..5.
-std::unique_ptr<TimeIntegrator> make_integrator(const config::IntegratorParams& p);
+std::unique_ptr<TimeIntegrator> make_integrator(const IntegratorParams& p);
 
 }  // namespace tumble::dem

@@ -98,11 +98,11 @@ double uniform(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1
 
 class Builder {
  public:
-  explicit Builder(const config::CaseParams& p) : p_(p), dem_(p.dem) {
+  Builder(const DemParams& dem, const core::KeySource& source) : source_(source), dem_(dem) {
     try {
       walls_ = make_wall_surfaces(dem_);
     } catch (const core::Error& e) {
-      throw core::InputError(p_.source_file, 0, "dem.walls", e.what());
+      throw core::InputError(source_.source_file, 0, "dem.walls", e.what());
     }
   }
 
@@ -135,12 +135,12 @@ class Builder {
   }
   [[noreturn]] void fail_case(const std::string& key, int fallback_line,
                               const std::string& what) const {
-    const int l = p_.line_of(key);
-    throw core::InputError(p_.source_file, l > 0 ? l : fallback_line, key, what);
+    const int l = source_.line_of(key);
+    throw core::InputError(source_.source_file, l > 0 ? l : fallback_line, key, what);
   }
 
-  const config::CaseParams& p_;
-  const config::DemParams& dem_;
+  const core::KeySource& source_;  ///< the case file and its key lines, for errors
+  const DemParams& dem_;
   std::vector<WallSurface> walls_;
   ParticleSet set_;
   std::vector<int> src_, line_;  ///< per particle: index into sources_, source line
@@ -185,11 +185,11 @@ void Builder::check_particle(std::size_t i) const {
   for (const WallSurface& s : walls_) {
     const double d = s.distance(x, n);
     if (d < r) {
-      const config::WallParams& w = dem_.walls[s.wall_index];
-      fail(i,
-           fmt::format("{} at {} with radius {:.6g} penetrates wall '{}' ({}:{}, "
-                       "dem.walls[{}]): signed distance of its centre {:.6g}",
-                       self(i), vec_text(x), r, s.name, p_.source_file, w.line, s.wall_index, d));
+      const WallParams& w = dem_.walls[s.wall_index];
+      fail(i, fmt::format("{} at {} with radius {:.6g} penetrates wall '{}' ({}:{}, "
+                          "dem.walls[{}]): signed distance of its centre {:.6g}",
+                          self(i), vec_text(x), r, s.name, source_.source_file, w.line,
+                          s.wall_index, d));
     }
   }
 }
@@ -207,17 +207,17 @@ std::vector<CsvParticle> Builder::read_csv(const std::string& shown, const fs::p
 }
 
 void Builder::fill(std::size_t k) {
-  const config::FillParams& f = dem_.fills[k];
-  sources_.push_back({p_.source_file, fmt::format("dem.fill[{}]", k)});
+  const FillParams& f = dem_.fills[k];
+  sources_.push_back({source_.source_file, fmt::format("dem.fill[{}]", k)});
   const int source = static_cast<int>(sources_.size()) - 1;
-  if (f.kind == config::FillKind::random)
+  if (f.kind == FillKind::random)
     fill_random(k, source);
   else
     fill_lattice(k, source);
 }
 
 void Builder::fill_random(std::size_t k, int source) {
-  const config::FillParams& f = dem_.fills[k];
+  const FillParams& f = dem_.fills[k];
   const int mat = material_of(f.material);
   std::mt19937_64 rng(f.seed);
   const Vec3 lo = f.region_min, hi = f.region_max;
@@ -256,12 +256,12 @@ void Builder::fill_random(std::size_t k, int source) {
 }
 
 void Builder::fill_lattice(std::size_t k, int source) {
-  const config::FillParams& f = dem_.fills[k];
+  const FillParams& f = dem_.fills[k];
   const int mat = material_of(f.material);
   std::mt19937_64 rng(f.seed);
   const double rmax = f.radius * (1.0 + f.radius_spread);
   const double d = 2.0 * rmax * (1.0 + kLatticeGap);
-  const bool hex = f.packing == config::LatticePacking::hexagonal;
+  const bool hex = f.packing == LatticePacking::hexagonal;
   const double dy = hex ? d * std::sqrt(3.0) / 2.0 : d;
   const double dz = hex ? d * std::sqrt(2.0 / 3.0) : d;
   const Vec3 lo = f.region_min + Vec3{rmax, rmax, rmax};
@@ -304,7 +304,7 @@ void Builder::fill_lattice(std::size_t k, int source) {
 int Builder::material_of(const std::string& name) const {
   for (std::size_t m = 0; m < dem_.materials.size(); ++m)
     if (dem_.materials[m].name == name) return static_cast<int>(m);
-  throw core::InputError(p_.source_file, 0, "", "unknown material '" + name + "'");
+  throw core::InputError(source_.source_file, 0, "", "unknown material '" + name + "'");
 }
 
 void Builder::check_track_and_skin() const {
@@ -313,16 +313,17 @@ void Builder::check_track_and_skin() const {
       fail_case("dem.track.ids", 0,
                 fmt::format("particle id {} does not exist: the case has {} particles (ids 0..{})",
                             id, set_.size(), set_.size() - 1));
-  if (dem_.contact.normal == config::NormalLaw::none) return;
+  if (dem_.contact.normal == NormalLaw::none) return;
   const double delta_c = max_jkr_detachment_distance(dem_, set_);
   if (delta_c <= 0) return;
   const bool automatic = !(dem_.neighbours.skin > 0);
   const double skin = automatic ? 0.2 * set_.max_radius() : dem_.neighbours.skin;
   if (!(skin > delta_c)) {
-    const int line = p_.line_of("dem.neighbours.skin") > 0 ? p_.line_of("dem.neighbours.skin")
-                                                           : p_.line_of("dem.neighbours");
+    const int line = source_.line_of("dem.neighbours.skin") > 0
+                         ? source_.line_of("dem.neighbours.skin")
+                         : source_.line_of("dem.neighbours");
     throw core::InputError(
-        p_.source_file, line, "dem.neighbours.skin",
+        source_.source_file, line, "dem.neighbours.skin",
         fmt::format("the Verlet skin {:.6g} m{} must exceed the largest JKR detachment distance "
                     "delta_c = {:.6g} m, or a stretched adhesive contact could leave the "
                     "neighbour list before it breaks; set skin > {:.6g}",
@@ -336,14 +337,13 @@ ParticleSet Builder::build() {
   std::vector<CsvParticle> rows;
   int csv_source = -1;
   if (dem_.particle_file) {
-    const fs::path base = fs::path(p_.source_file).parent_path();
+    const fs::path base = fs::path(source_.source_file).parent_path();
     const fs::path path = (base / dem_.particle_file->path).lexically_normal();
     rows = read_csv(path.string(), path, csv_source);
   }
   double rmax = 0;
   for (const CsvParticle& r : rows) rmax = std::max(rmax, r.radius);
-  for (const config::FillParams& f : dem_.fills)
-    rmax = std::max(rmax, f.radius * (1.0 + f.radius_spread));
+  for (const FillParams& f : dem_.fills) rmax = std::max(rmax, f.radius * (1.0 + f.radius_spread));
   grid_ = std::make_unique<HashGrid>(dem_.domain_min, 2.0 * rmax);
 
   for (const CsvParticle& row : rows) {
@@ -373,7 +373,7 @@ ParticleSet Builder::build() {
 }  // namespace
 
 std::vector<CsvParticle> parse_particle_csv(std::string_view csv, const std::string& file,
-                                            const std::vector<config::MaterialParams>& materials) {
+                                            const std::vector<MaterialParams>& materials) {
   std::istringstream in{std::string(csv)};
   auto error = [&](int line, const std::string& key, const std::string& what) {
     throw core::InputError(file, line, key, what);
@@ -455,7 +455,7 @@ std::vector<CsvParticle> parse_particle_csv(std::string_view csv, const std::str
   return rows;
 }
 
-double max_jkr_detachment_distance(const config::DemParams& dem, const ParticleSet& particles) {
+double max_jkr_detachment_distance(const DemParams& dem, const ParticleSet& particles) {
   // delta_c grows with R (as R^(1/3)); R_i R_j / (R_i + R_j) <= R_max / 2 bounds every pair and
   // R_i <= R_max every wall contact. Uses the contact model's own delta_c and pair rules.
   const double rmax = particles.max_radius();
@@ -474,6 +474,8 @@ double max_jkr_detachment_distance(const config::DemParams& dem, const ParticleS
   return out;
 }
 
-ParticleSet make_initial_particles(const config::CaseParams& p) { return Builder(p).build(); }
+ParticleSet make_initial_particles(const DemParams& dem, const core::KeySource& source) {
+  return Builder(dem, source).build();
+}
 
 }  // namespace tumble::dem

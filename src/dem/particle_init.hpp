@@ -23,7 +23,8 @@
 #include <string_view>
 #include <vector>
 
-#include "config/case_params.hpp"
+#include "core/key_source.hpp"
+#include "dem/dem_settings.hpp"
 #include "dem/particle_set.hpp"
 
 namespace tumble::dem {
@@ -40,13 +41,15 @@ struct CsvParticle {
 /// file and calls this). `file` names the file in errors; material names are looked up in
 /// `materials`. Throws core::InputError naming the file, line and column.
 std::vector<CsvParticle> parse_particle_csv(std::string_view csv, const std::string& file,
-                                            const std::vector<config::MaterialParams>& materials);
+                                            const std::vector<MaterialParams>& materials);
 
-ParticleSet make_initial_particles(const config::CaseParams& p);
+/// The initial particles of `dem`; `source` names the case file and the lines of its keys in
+/// the errors (config::CaseParams is one).
+ParticleSet make_initial_particles(const DemParams& dem, const core::KeySource& source);
 
 /// Upper bound of the JKR detachment distance delta_c over the adhesive material pairs
 /// (W_PP > 0) and adhesive walls (W_PW > 0) [m], with the largest radius of the set
 /// (R = R_max / 2 for pairs, R_max against walls); 0 without adhesion.
-double max_jkr_detachment_distance(const config::DemParams& dem, const ParticleSet& particles);
+double max_jkr_detachment_distance(const DemParams& dem, const ParticleSet& particles);
 
 }  // namespace tumble::dem

@@ -41,8 +41,8 @@ constexpr std::array<double, kZetaCount> kGear5 = {
     0.61,  0.627, 0.499, 0.405, 0.336, 0.285, 0.246,  0.216,  0.192,  0.173, 0.157,
     0.143, 0.132, 0.122, 0.114, 0.107, 0.1,   0.0949, 0.0897, 0.0851, 0.0809};
 
-const std::array<double, kZetaCount>& stability_table(const config::IntegratorParams& p) {
-  if (p.kind == config::IntegratorKind::velocity_verlet) return kVerlet;
+const std::array<double, kZetaCount>& stability_table(const IntegratorParams& p) {
+  if (p.kind == IntegratorKind::velocity_verlet) return kVerlet;
   switch (p.gear_order_translation) {
     case 3:
       return kGear3;
@@ -57,8 +57,8 @@ const std::array<double, kZetaCount>& stability_table(const config::IntegratorPa
                                 p.gear_order_translation));
 }
 
-std::string integrator_name(const config::IntegratorParams& p) {
-  if (p.kind == config::IntegratorKind::velocity_verlet) return "velocity Verlet integrator";
+std::string integrator_name(const IntegratorParams& p) {
+  if (p.kind == IntegratorKind::velocity_verlet) return "velocity Verlet integrator";
   return fmt::format("Gear integrator ({} values)", p.gear_order_translation + 1);
 }
 
@@ -120,7 +120,7 @@ double rayleigh_time(double radius, double density, double youngs, double poisso
   return std::numbers::pi * radius * std::sqrt(density / shear) / (0.1631 * poisson + 0.8766);
 }
 
-double stable_omega_dt(const config::IntegratorParams& integrator, double damping_ratio) {
+double stable_omega_dt(const IntegratorParams& integrator, double damping_ratio) {
   const std::array<double, kZetaCount>& h = stability_table(integrator);
   const double z = std::max(damping_ratio, 0.0);
   const double z_last = kZetaStep * static_cast<double>(kZetaCount - 1);
@@ -129,7 +129,7 @@ double stable_omega_dt(const config::IntegratorParams& integrator, double dampin
   return std::min(h[i], h[i + 1]);
 }
 
-StepLimit estimate_step_limit(const config::DemParams& dem, const ParticleSet& particles,
+StepLimit estimate_step_limit(const DemParams& dem, const ParticleSet& particles,
                               double fluid_speed) {
   StepLimit out;
   out.dt = dem.dt;
@@ -160,12 +160,11 @@ StepLimit estimate_step_limit(const config::DemParams& dem, const ParticleSet& p
     out.speed.free_fall = std::sqrt(2.0 * out.speed.gravity * out.speed.height);
   }
   out.speed.fluid = std::max(fluid_speed, 0.0);
-  for (const config::WallParams& w : dem.walls)
-    out.speed.wall = std::max(out.speed.wall, norm(w.velocity));
-  if (dem.contact.normal == config::NormalLaw::none) return out;
+  for (const WallParams& w : dem.walls) out.speed.wall = std::max(out.speed.wall, norm(w.velocity));
+  if (dem.contact.normal == NormalLaw::none) return out;
 
   const contact::PairTable table(dem.materials, dem.adhesion);
-  const bool damping = dem.contact.damping == config::NormalDamping::brilliantov;
+  const bool damping = dem.contact.damping == NormalDamping::brilliantov;
   const double v_particle = out.speed.particle();
   const auto mass = [&](std::size_t m, double r) {
     return dem.materials[m].density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
@@ -213,7 +212,7 @@ StepLimit estimate_step_limit(const config::DemParams& dem, const ParticleSet& p
               mass(a, ra[p]), mass(b, rb[q]), pp, 2.0 * v_particle);
         }
     }
-    for (const config::WallParams& w : dem.walls) {
+    for (const WallParams& w : dem.walls) {
       const int mw = table.material_index(w.material);
       if (mw < 0)
         throw core::Error("step limit: wall '" + w.name + "' has an unknown material '" +
@@ -226,7 +225,7 @@ StepLimit estimate_step_limit(const config::DemParams& dem, const ParticleSet& p
             pp, v_particle + norm(w.velocity));
       }
     }
-    const config::MaterialParams& m = dem.materials[a];
+    const MaterialParams& m = dem.materials[a];
     out.rayleigh.push_back(
         {m.name, use[a].r_min,
          rayleigh_time(use[a].r_min, m.density, m.youngs_modulus, m.poisson_ratio)});

@@ -46,7 +46,7 @@
 #include <string>
 #include <vector>
 
-#include "config/dem_params.hpp"
+#include "dem/dem_settings.hpp"
 #include "dem/particle_set.hpp"
 
 namespace tumble::dem {
@@ -81,7 +81,7 @@ double rayleigh_time(double radius, double density, double youngs, double poisso
 /// radius <= 1 + 1e-3, tabulated for zeta = 0, 0.05, ..., 1 (each value rounded down; between
 /// two entries the smaller one) and h_crit(1) / zeta above 1 (conservative: h zeta grows
 /// slowly towards a constant). docs/integrators.md has the table.
-double stable_omega_dt(const config::IntegratorParams& integrator, double damping_ratio);
+double stable_omega_dt(const IntegratorParams& integrator, double damping_ratio);
 
 /// The relative speed bound of a case and its parts [m/s].
 struct SpeedBound {
@@ -152,7 +152,7 @@ struct StepLimit {
 /// of a case with DEM settings `dem`, and a fluid velocity scale `fluid_speed` [m/s] (0 for a
 /// dry case). Without a normal contact law (dem.contact.normal == none) nothing collides: no
 /// pairs, no Rayleigh times, never refused. Throws core::Error for an unknown wall material.
-StepLimit estimate_step_limit(const config::DemParams& dem, const ParticleSet& particles,
+StepLimit estimate_step_limit(const DemParams& dem, const ParticleSet& particles,
                               double fluid_speed);
 
 }  // namespace tumble::dem

@@ -80,14 +80,14 @@ std::string VelocityVerlet::describe() const {
 IntegratorState VelocityVerlet::save_state() const {
   if (!started_) throw core::Error("velocity Verlet: save_state() before start()");
   IntegratorState s;
-  s.kind = config::IntegratorKind::velocity_verlet;
+  s.kind = IntegratorKind::velocity_verlet;
   s.arrays.push_back({"acceleration", acc_});
   s.arrays.push_back({"angular_acceleration", alpha_});
   return s;
 }
 
 void VelocityVerlet::restore_state(const IntegratorState& s, std::size_t n) {
-  if (s.kind != config::IntegratorKind::velocity_verlet)
+  if (s.kind != IntegratorKind::velocity_verlet)
     throw core::Error("velocity Verlet: cannot restore the state of another integrator kind");
   auto get = [&](const std::string& name) -> const std::vector<Vec3>& {
     const IntegratorArray* a = s.find(name);

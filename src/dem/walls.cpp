@@ -104,7 +104,7 @@ double WallSurface::distance(const Vec3& x, Vec3& n) const {
   return 0.0;
 }
 
-std::vector<WallSurface> make_wall_surfaces(const config::DemParams& params) {
+std::vector<WallSurface> make_wall_surfaces(const DemParams& params) {
   std::vector<WallSurface> out;
   auto material_index = [&](const std::string& name, const std::string& wall) {
     for (std::size_t m = 0; m < params.materials.size(); ++m)
@@ -112,7 +112,7 @@ std::vector<WallSurface> make_wall_surfaces(const config::DemParams& params) {
     throw core::Error("wall '" + wall + "': unknown material '" + name + "'");
   };
   for (std::size_t wi = 0; wi < params.walls.size(); ++wi) {
-    const config::WallParams& w = params.walls[wi];
+    const WallParams& w = params.walls[wi];
     WallSurface base;
     base.name = w.name;
     base.wall_index = static_cast<int>(wi);
@@ -120,13 +120,13 @@ std::vector<WallSurface> make_wall_surfaces(const config::DemParams& params) {
     base.work_of_adhesion = w.work_of_adhesion;
     base.velocity = w.velocity;
     switch (w.kind) {
-      case config::WallKind::plane:
+      case WallKind::plane:
         base.kind = SurfaceKind::plane;
         base.point = w.point;
         base.direction = unit(w.normal, "normal", w.name);
         out.push_back(base);
         break;
-      case config::WallKind::box: {
+      case WallKind::box: {
         static const char* names[3][2] = {{"-x", "+x"}, {"-y", "+y"}, {"-z", "+z"}};
         for (int axis = 0; axis < 3; ++axis)
           for (int side = 0; side < 2; ++side) {
@@ -141,7 +141,7 @@ std::vector<WallSurface> make_wall_surfaces(const config::DemParams& params) {
           }
         break;
       }
-      case config::WallKind::cylinder:
+      case WallKind::cylinder:
         base.kind = SurfaceKind::cylinder;
         base.point = w.point;
         base.direction = unit(w.axis, "axis", w.name);
@@ -149,7 +149,7 @@ std::vector<WallSurface> make_wall_surfaces(const config::DemParams& params) {
         base.inside = w.inside;
         out.push_back(base);
         break;
-      case config::WallKind::revolution:
+      case WallKind::revolution:
         base.kind = SurfaceKind::revolution;
         base.point = w.point;
         base.direction = unit(w.axis, "axis", w.name);

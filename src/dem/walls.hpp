@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "config/dem_params.hpp"
 #include "core/vec3.hpp"
+#include "dem/dem_settings.hpp"
 
 namespace tumble::dem {
 
@@ -37,6 +37,6 @@ struct WallSurface {
 };
 
 /// Expands the configured walls into surfaces; material names resolved against `materials`.
-std::vector<WallSurface> make_wall_surfaces(const config::DemParams& params);
+std::vector<WallSurface> make_wall_surfaces(const DemParams& params);
 
 }  // namespace tumble::dem

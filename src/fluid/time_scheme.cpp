@@ -5,17 +5,7 @@
 
 namespace tumble::fluid {
 
-const char* to_string(TimeScheme s) {
-  switch (s) {
-    case TimeScheme::fractional_step_theta:
-      return "fractional_step_theta";
-    case TimeScheme::crank_nicolson:
-      return "crank_nicolson";
-    case TimeScheme::backward_euler:
-      return "backward_euler";
-  }
-  return "?";
-}
+const char* to_string(TimeScheme s) { return core::to_string(s).data(); }
 
 std::vector<SubStep> sub_steps(TimeScheme s) {
   switch (s) {

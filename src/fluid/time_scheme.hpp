@@ -16,9 +16,16 @@
 
 #include <vector>
 
+#include "core/enum_names.hpp"
+
 namespace tumble::fluid {
 
 enum class TimeScheme { fractional_step_theta, crank_nicolson, backward_euler };
+/// The case-file spellings of [fluid.time] scheme (core/enum_names.hpp).
+constexpr auto enum_names(TimeScheme) {
+  return core::in_order<TimeScheme>({"fractional_step_theta", "crank_nicolson", "backward_euler"});
+}
+/// The case-file spelling of s (core::to_string).
 const char* to_string(TimeScheme s);
 
 struct SubStep {

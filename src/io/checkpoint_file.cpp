@@ -12,7 +12,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "config/enum_names.hpp"
+#include "core/enum_names.hpp"
 #include "core/error.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/output_files.hpp"
@@ -134,7 +134,7 @@ dem::ParticleSet read_particles(hid_t g) {
 }
 
 void write_integrator(hid_t g, const dem::IntegratorState& s) {
-  h5::write_attribute(g, "kind", std::string(config::to_string(s.kind)));
+  h5::write_attribute(g, "kind", std::string(core::to_string(s.kind)));
   h5::write_attribute(g, "order_translation", std::int64_t{s.order_translation});
   h5::write_attribute(g, "order_rotation", std::int64_t{s.order_rotation});
   h5::write_attribute(g, "dt", s.dt);
@@ -151,7 +151,7 @@ void write_integrator(hid_t g, const dem::IntegratorState& s) {
 dem::IntegratorState read_integrator(hid_t g, hsize_t n) {
   dem::IntegratorState s;
   const std::string kind = h5::read_attribute_string(g, "kind");
-  const auto k = config::enum_from_string<config::IntegratorKind>(kind);
+  const auto k = core::enum_from_string<dem::IntegratorKind>(kind);
   if (!k) throw core::Error(fmt::format("unknown integrator kind '{}'", kind));
   s.kind = *k;
   s.order_translation = static_cast<int>(h5::read_attribute_int64(g, "order_translation"));

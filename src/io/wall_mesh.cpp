@@ -182,7 +182,7 @@ void triangulate_rings(const dem::WallSurface& w, const std::vector<std::array<d
 
 }  // namespace
 
-WallMesh triangulate_walls(std::span<const dem::WallSurface> walls, const config::DemParams& params,
+WallMesh triangulate_walls(std::span<const dem::WallSurface> walls, const dem::DemParams& params,
                            int segments) {
   if (segments < 3) throw core::Error("wall output: segments must be at least 3");
   const Box domain{params.domain_min, params.domain_max};
@@ -195,7 +195,7 @@ WallMesh triangulate_walls(std::span<const dem::WallSurface> walls, const config
         Box box = domain;
         const auto wi = static_cast<std::size_t>(w.wall_index);
         if (w.wall_index >= 0 && wi < params.walls.size() &&
-            params.walls[wi].kind == config::WallKind::box) {
+            params.walls[wi].kind == dem::WallKind::box) {
           for (int k = 0; k < 3; ++k) {
             box.lo[k] = std::max(box.lo[k], params.walls[wi].box_min[k]);
             box.hi[k] = std::min(box.hi[k], params.walls[wi].box_max[k]);

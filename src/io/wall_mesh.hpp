@@ -16,7 +16,7 @@
 #include <span>
 #include <vector>
 
-#include "config/dem_params.hpp"
+#include "dem/dem_settings.hpp"
 #include "dem/walls.hpp"
 
 namespace tumble::io {
@@ -37,7 +37,7 @@ inline constexpr int default_wall_segments = 96;
 /// params.domain_min/max and, for faces of a [[dem.walls]] entry of kind box (found through
 /// WallSurface::wall_index), that entry's box. Throws core::Error for a zero direction vector,
 /// a non-positive cylinder radius or a segments count below 3.
-WallMesh triangulate_walls(std::span<const dem::WallSurface> walls, const config::DemParams& params,
+WallMesh triangulate_walls(std::span<const dem::WallSurface> walls, const dem::DemParams& params,
                            int segments = default_wall_segments);
 
 /// Writes `directory`/walls.h5 (datasets vertices (V,3) float64, triangles (T,3) int64, cell

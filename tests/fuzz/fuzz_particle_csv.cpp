@@ -139,7 +139,8 @@ void particle_csv(std::string_view input) {
     out.write(input.data(), static_cast<std::streamsize>(input.size()));
     if (!out) throw core::Error("particle_csv: cannot write " + fx.csv.string());
   }
-  const dem::ParticleSet set = dem::make_initial_particles(fx.params);  // may throw core::Error
+  const dem::ParticleSet set =
+      dem::make_initial_particles(fx.params.dem, fx.params);  // may throw core::Error
   check(set.size() == rows.size() + static_cast<std::size_t>(fx.params.dem.fills[0].count),
         "the set does not hold the CSV rows and the fill");
   for (std::size_t i = 0; i < rows.size(); ++i)

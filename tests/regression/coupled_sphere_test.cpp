@@ -75,9 +75,9 @@ struct CoupledSphereExpected {
 };
 constexpr CoupledSphereExpected kExpected;
 
-config::DemParams dem_params(double dt) {
-  config::DemParams p;
-  config::MaterialParams m;
+dem::DemParams dem_params(double dt) {
+  dem::DemParams p;
+  dem::MaterialParams m;
   m.name = "sphere";
   m.youngs_modulus = 1e7;
   m.poisson_ratio = 0.3;

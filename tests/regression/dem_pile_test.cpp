@@ -43,7 +43,7 @@ constexpr PileExpected kExpected;
 TEST(DemPileRegression, SettlesIntoStaticEquilibrium) {
   const config::CaseParams params =
       config::load_case(std::string(TUMBLE_SOURCE_DIR) + "/cases/dem_pile/case_ci.toml");
-  dem::DemSystem sys(params.dem, dem::make_initial_particles(params));
+  dem::DemSystem sys(params.dem, dem::make_initial_particles(params.dem, params));
   const double pe0 = sys.potential_energy();
   double ke_max = 0;
   while (sys.time() < params.run.t_end) {

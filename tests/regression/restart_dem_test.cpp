@@ -85,7 +85,7 @@ class RestartDem : public ::testing::TestWithParam<const char*> {
   }
   /// A fresh system of the case with `state` restored.
   dem::DemSystem restored(const config::CaseParams& p, const dem::DemState& state) const {
-    dem::DemSystem s(p.dem, dem::make_initial_particles(p));
+    dem::DemSystem s(p.dem, dem::make_initial_particles(p.dem, p));
     s.restore_state(state);
     return s;
   }
@@ -102,7 +102,7 @@ std::string integrator_name(const ::testing::TestParamInfo<const char*>& info) {
 
 TEST_P(RestartDem, CheckpointFileRestartIsBitwiseIdentical) {
   const config::CaseParams p = params();
-  dem::DemSystem straight(p.dem, dem::make_initial_particles(p));
+  dem::DemSystem straight(p.dem, dem::make_initial_particles(p.dem, p));
   run_to(straight, kCheckpoint);
 
   // The checkpoint goes through the HDF5 file.
@@ -169,7 +169,7 @@ TEST_P(RestartDem, CheckpointFileRestartIsBitwiseIdentical) {
 
 TEST_P(RestartDem, ListRebuildTimesDoNotChangeTheParticleStates) {
   const config::CaseParams p = params();
-  dem::DemSystem straight(p.dem, dem::make_initial_particles(p));
+  dem::DemSystem straight(p.dem, dem::make_initial_particles(p.dem, p));
   run_to(straight, kCheckpoint);
   dem::DemState at_t1 = straight.save_state();
   const std::vector<StepFigures> figures = run_to(straight, kSteps);
@@ -206,7 +206,7 @@ INSTANTIATE_TEST_SUITE_P(Integrators, RestartDem,
 TEST(RestartDemControl, MissingHistoryOrIntegratorStateChangesTheAnswer) {
   const config::CaseParams p =
       config::parse_case(restart_test::case_text(restart_test::kGear, 0.04), "restart.toml");
-  dem::DemSystem straight(p.dem, dem::make_initial_particles(p));
+  dem::DemSystem straight(p.dem, dem::make_initial_particles(p.dem, p));
   run_to(straight, kCheckpoint);
   const dem::DemState at_t1 = straight.save_state();
   run_to(straight, kSteps);
@@ -215,14 +215,14 @@ TEST(RestartDemControl, MissingHistoryOrIntegratorStateChangesTheAnswer) {
   dem::DemState no_history = at_t1;
   no_history.pair_history.clear();
   no_history.wall_history.clear();
-  dem::DemSystem a(p.dem, dem::make_initial_particles(p));
+  dem::DemSystem a(p.dem, dem::make_initial_particles(p.dem, p));
   a.restore_state(no_history);
   run_to(a, kSteps);
   EXPECT_FALSE(same_bits(end.position, a.particles().position));
 
   dem::DemState no_warm_start = at_t1;
   for (auto& r : no_warm_start.pair_history) r.history.jkr_root = 0.0;  // 0 = "no warm start"
-  dem::DemSystem c(p.dem, dem::make_initial_particles(p));
+  dem::DemSystem c(p.dem, dem::make_initial_particles(p.dem, p));
   c.restore_state(no_warm_start);
   run_to(c, kSteps);
   EXPECT_FALSE(same_bits(end.position, c.particles().position));
@@ -231,7 +231,7 @@ TEST(RestartDemControl, MissingHistoryOrIntegratorStateChangesTheAnswer) {
   for (auto& arr : no_jerk.integrator.arrays)
     if (arr.name == "translation_3")
       for (auto& v : arr.values) v = core::Vec3{};
-  dem::DemSystem b(p.dem, dem::make_initial_particles(p));
+  dem::DemSystem b(p.dem, dem::make_initial_particles(p.dem, p));
   b.restore_state(no_jerk);
   run_to(b, kSteps);
   EXPECT_FALSE(same_bits(end.position, b.particles().position));

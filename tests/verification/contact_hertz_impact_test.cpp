@@ -18,10 +18,10 @@
 #include <cstdio>
 #include <numbers>
 
-#include "config/dem_params.hpp"
+#include "dem/dem_settings.hpp"
 #include "dem/dem_system.hpp"
 
-namespace cfg = tumble::config;
+namespace dem = tumble::dem;
 using tumble::core::Vec3;
 using tumble::dem::DemSystem;
 using tumble::dem::ParticleSet;
@@ -36,19 +36,19 @@ constexpr double kE = 1e8, kNu = 0.3;
 double effective_modulus() { return 1.0 / (2.0 * (1.0 - kNu * kNu) / kE); }
 double sphere_mass() { return kDensity * 4.0 / 3.0 * kPi * std::pow(kRadius, 3); }
 
-cfg::DemParams params(double dissipative_factor, double dt) {
-  cfg::DemParams p;
-  cfg::MaterialParams m;
+dem::DemParams params(double dissipative_factor, double dt) {
+  dem::DemParams p;
+  dem::MaterialParams m;
   m.name = "glassy";
   m.youngs_modulus = kE;
   m.poisson_ratio = kNu;
   m.density = kDensity;
   m.dissipative_factor = dissipative_factor;
   p.materials = {m};
-  p.contact.tangential = cfg::TangentialLaw::none;
-  p.contact.rolling = cfg::RollingLaw::none;
-  if (dissipative_factor == 0) p.contact.damping = cfg::NormalDamping::none;
-  p.integrator.kind = cfg::IntegratorKind::gear;
+  p.contact.tangential = dem::TangentialLaw::none;
+  p.contact.rolling = dem::RollingLaw::none;
+  if (dissipative_factor == 0) p.contact.damping = dem::NormalDamping::none;
+  p.integrator.kind = dem::IntegratorKind::gear;
   p.gravity = {0, 0, 0};
   p.domain_min = {-1, -1, -1};
   p.domain_max = {1, 1, 1};

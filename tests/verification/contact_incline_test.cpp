@@ -19,10 +19,10 @@
 #include <cstdio>
 #include <numbers>
 
-#include "config/dem_params.hpp"
+#include "dem/dem_settings.hpp"
 #include "dem/dem_system.hpp"
 
-namespace cfg = tumble::config;
+namespace dem = tumble::dem;
 using tumble::core::Vec3;
 using tumble::dem::DemSystem;
 using tumble::dem::ParticleSet;
@@ -51,8 +51,8 @@ struct Incline {
 
 /// rolling_torque > 0 switches the rolling law on with that M_c^r.
 DemSystem make_system(const Incline& inc, double rolling_torque) {
-  cfg::DemParams p;
-  cfg::MaterialParams m;
+  dem::DemParams p;
+  dem::MaterialParams m;
   m.name = "ball";
   m.youngs_modulus = kE;
   m.poisson_ratio = kNu;
@@ -75,10 +75,10 @@ DemSystem make_system(const Incline& inc, double rolling_torque) {
     // no rolling resistance
   }
   p.materials = {m};
-  if (rolling_torque <= 0) p.contact.rolling = cfg::RollingLaw::none;
-  cfg::WallParams plane;
+  if (rolling_torque <= 0) p.contact.rolling = dem::RollingLaw::none;
+  dem::WallParams plane;
   plane.name = "incline";
-  plane.kind = cfg::WallKind::plane;
+  plane.kind = dem::WallKind::plane;
   plane.material = "ball";
   plane.point = {0, 0, 0};
   plane.normal = {0, 0, 1};

@@ -20,10 +20,10 @@
 #include <cstdio>
 #include <numbers>
 
-#include "config/dem_params.hpp"
+#include "dem/dem_settings.hpp"
 #include "dem/dem_system.hpp"
 
-namespace cfg = tumble::config;
+namespace dem = tumble::dem;
 using tumble::core::Vec3;
 using tumble::dem::DemSystem;
 using tumble::dem::ParticleSet;
@@ -46,8 +46,8 @@ struct Rebound {
 };
 
 Rebound impact(double tan_theta, double dissipative_factor) {
-  cfg::DemParams p;
-  cfg::MaterialParams m;
+  dem::DemParams p;
+  dem::MaterialParams m;
   m.name = "grain";
   m.youngs_modulus = kE;
   m.poisson_ratio = kNu;
@@ -58,10 +58,10 @@ Rebound impact(double tan_theta, double dissipative_factor) {
   m.tangential_damping = 2.0 * std::sqrt(m.tangential_stiffness * 2.0 / 7.0 * sphere_mass());
   m.dissipative_factor = dissipative_factor;
   p.materials = {m};
-  p.contact.rolling = cfg::RollingLaw::none;
-  cfg::WallParams floor;
+  p.contact.rolling = dem::RollingLaw::none;
+  dem::WallParams floor;
   floor.name = "floor";
-  floor.kind = cfg::WallKind::plane;
+  floor.kind = dem::WallKind::plane;
   floor.material = "grain";
   floor.point = {0, 0, 0};
   floor.normal = {0, 0, 1};

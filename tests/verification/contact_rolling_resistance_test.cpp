@@ -17,10 +17,10 @@
 #include <cstdio>
 #include <numbers>
 
-#include "config/dem_params.hpp"
+#include "dem/dem_settings.hpp"
 #include "dem/dem_system.hpp"
 
-namespace cfg = tumble::config;
+namespace dem = tumble::dem;
 using tumble::core::Vec3;
 using tumble::dem::DemSystem;
 using tumble::dem::ParticleSet;
@@ -48,8 +48,8 @@ struct RollingCase {
 
 /// damping_fraction: d^phi as a fraction of critical damping of the rolling spring.
 DemSystem make_system(const RollingCase& su, double damping_fraction) {
-  cfg::DemParams p;
-  cfg::MaterialParams m;
+  dem::DemParams p;
+  dem::MaterialParams m;
   m.name = "ball";
   m.youngs_modulus = kE;
   m.poisson_ratio = kNu;
@@ -64,9 +64,9 @@ DemSystem make_system(const RollingCase& su, double damping_fraction) {
   m.rolling_damping = damping_fraction * 2.0 * std::sqrt(m.rolling_stiffness * inertia_contact);
   m.rolling_critical_torque = su.critical_torque;
   p.materials = {m};
-  cfg::WallParams plane;
+  dem::WallParams plane;
   plane.name = "floor";
-  plane.kind = cfg::WallKind::plane;
+  plane.kind = dem::WallKind::plane;
   plane.material = "ball";
   plane.point = {0, 0, 0};
   plane.normal = {0, 0, 1};

@@ -16,9 +16,9 @@ using core::Vec3;
 
 namespace {
 
-config::DemParams cloud_params(double skin) {
-  config::DemParams p;
-  config::MaterialParams m;
+dem::DemParams cloud_params(double skin) {
+  dem::DemParams p;
+  dem::MaterialParams m;
   m.name = "grain";
   m.youngs_modulus = 1e7;
   m.poisson_ratio = 0.3;
@@ -32,7 +32,7 @@ config::DemParams cloud_params(double skin) {
   m.rolling_critical_torque = 5e-9;
   m.dissipative_factor = 2e-6;
   p.materials.push_back(m);
-  config::AdhesionParams a;
+  dem::AdhesionParams a;
   a.material_a = a.material_b = "grain";
   a.work_of_adhesion = 0.05;
   p.adhesion.push_back(a);

@@ -13,8 +13,8 @@ using namespace tumble;
 
 TEST(WallVelocity, SphereOnABeltEndsRollingAtTwoSeventhsOfTheBeltSpeed) {
   omp_set_num_threads(1);
-  config::DemParams p;
-  config::MaterialParams m;
+  dem::DemParams p;
+  dem::MaterialParams m;
   m.name = "glass";
   m.youngs_modulus = 1e7;
   m.poisson_ratio = 0.3;
@@ -25,10 +25,10 @@ TEST(WallVelocity, SphereOnABeltEndsRollingAtTwoSeventhsOfTheBeltSpeed) {
   m.tangential_damping = 0.01;
   m.dissipative_factor = 1e-5;
   p.materials.push_back(m);
-  p.contact.rolling = config::RollingLaw::none;  // the rigid-body limit has no rolling resistance
-  config::WallParams belt;
+  p.contact.rolling = dem::RollingLaw::none;  // the rigid-body limit has no rolling resistance
+  dem::WallParams belt;
   belt.name = "belt";
-  belt.kind = config::WallKind::plane;
+  belt.kind = dem::WallKind::plane;
   belt.material = "glass";
   belt.point = {0, 0, 0};
   belt.normal = {0, 0, 1};

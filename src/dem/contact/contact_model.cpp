@@ -5,11 +5,11 @@
 
 namespace tumble::dem::contact {
 
-ContactModel::ContactModel(const config::ContactModelParams& params) : params_(params) {
-  normal_ = params.normal == config::NormalLaw::hertz_jkr;
-  damping_ = params.damping == config::NormalDamping::brilliantov;
-  tangential_ = params.tangential == config::TangentialLaw::spring_coulomb;
-  rolling_ = params.rolling == config::RollingLaw::spring_slider;
+ContactModel::ContactModel(const ContactModelParams& params) : params_(params) {
+  normal_ = params.normal == NormalLaw::hertz_jkr;
+  damping_ = params.damping == NormalDamping::brilliantov;
+  tangential_ = params.tangential == TangentialLaw::spring_coulomb;
+  rolling_ = params.rolling == RollingLaw::spring_slider;
   if (!normal_ && damping_) {
     throw core::Error("contact model: normal damping 'brilliantov' needs a normal law");
   }

@@ -16,12 +16,12 @@
 
 #include <string>
 
-#include "config/dem_params.hpp"
 #include "core/force_inline.hpp"
 #include "dem/contact/contact_types.hpp"
 #include "dem/contact/normal_jkr.hpp"
 #include "dem/contact/rolling_resistance.hpp"
 #include "dem/contact/tangential_coulomb.hpp"
+#include "dem/dem_settings.hpp"
 
 namespace tumble::dem::contact {
 
@@ -29,7 +29,7 @@ class ContactModel {
  public:
   /// Throws core::Error for invalid slot combinations (damping, tangential or rolling
   /// without a normal law).
-  explicit ContactModel(const config::ContactModelParams& params);
+  explicit ContactModel(const ContactModelParams& params);
 
   ContactResult evaluate(const ContactGeometry& g, const PairProperties& p, ContactHistory& h,
                          double dt) const;
@@ -43,10 +43,10 @@ class ContactModel {
   /// One line per slot with the law and its equations, e.g. for the start-up summary.
   std::string describe() const;
 
-  const config::ContactModelParams& params() const { return params_; }
+  const ContactModelParams& params() const { return params_; }
 
  private:
-  config::ContactModelParams params_;
+  ContactModelParams params_;
   bool normal_ = true, damping_ = true, tangential_ = true, rolling_ = true;
 };
 

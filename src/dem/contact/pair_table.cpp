@@ -7,8 +7,7 @@
 
 namespace tumble::dem::contact {
 
-PairProperties PairTable::combine(const config::MaterialParams& a,
-                                  const config::MaterialParams& b) {
+PairProperties PairTable::combine(const MaterialParams& a, const MaterialParams& b) {
   const auto mean = [](double x, double y) { return 0.5 * (x + y); };
   PairProperties p;
   const double compliance = (1.0 - a.poisson_ratio * a.poisson_ratio) / a.youngs_modulus +
@@ -33,8 +32,8 @@ int PairTable::material_index(const std::string& name) const {
   return -1;
 }
 
-PairTable::PairTable(const std::vector<config::MaterialParams>& materials,
-                     const std::vector<config::AdhesionParams>& adhesion)
+PairTable::PairTable(const std::vector<MaterialParams>& materials,
+                     const std::vector<AdhesionParams>& adhesion)
     : materials_(materials), count_(materials.size()) {
   for (const auto& m : materials_) {
     if (!(m.youngs_modulus > 0.0) || !(m.poisson_ratio > -1.0 && m.poisson_ratio < 0.5)) {

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "config/dem_params.hpp"
 #include "dem/contact/contact_types.hpp"
+#include "dem/dem_settings.hpp"
 
 namespace tumble::dem::contact {
 
@@ -26,8 +26,8 @@ class PairTable {
   PairTable() = default;
   /// Throws core::Error for a non-positive effective modulus, an adhesion entry naming an
   /// unknown material, a negative W, or two entries for the same pair with different W.
-  PairTable(const std::vector<config::MaterialParams>& materials,
-            const std::vector<config::AdhesionParams>& adhesion);
+  PairTable(const std::vector<MaterialParams>& materials,
+            const std::vector<AdhesionParams>& adhesion);
 
   /// Properties of two particle materials (indices into the material list), symmetric.
   const PairProperties& particle_pair(int mat_i, int mat_j) const {
@@ -47,10 +47,10 @@ class PairTable {
   int material_index(const std::string& name) const;
 
   /// The combination rule above for two materials, W = 0.
-  static PairProperties combine(const config::MaterialParams& a, const config::MaterialParams& b);
+  static PairProperties combine(const MaterialParams& a, const MaterialParams& b);
 
  private:
-  std::vector<config::MaterialParams> materials_;
+  std::vector<MaterialParams> materials_;
   std::vector<PairProperties> table_;  ///< count_ x count_, row-major
   std::size_t count_ = 0;
 };

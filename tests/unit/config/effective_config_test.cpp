@@ -171,7 +171,7 @@ void expect_same(const config::CaseParams& a, const config::CaseParams& b) {
   EXPECT_EQ(a.output.frame_interval, b.output.frame_interval);
   EXPECT_EQ(a.output.series_interval, b.output.series_interval);
   EXPECT_EQ(a.output.write_walls, b.output.write_walls);
-  const config::DemParams &d = a.dem, &e = b.dem;
+  const dem::DemParams &d = a.dem, &e = b.dem;
   EXPECT_EQ(d.dt, e.dt);
   EXPECT_EQ(d.gravity, e.gravity);
   EXPECT_EQ(d.fluid_density, e.fluid_density);
@@ -262,8 +262,8 @@ TEST(EffectiveConfig, RoundTripFromAnotherFolderGivesSameParamsTextAndParticles)
   EXPECT_EQ(without_comments(config::effective_config_toml(b)), without_comments(text));
 
   // The particle file is found from the copy's folder: the same particles come out.
-  const dem::ParticleSet pa = dem::make_initial_particles(a);
-  const dem::ParticleSet pb = dem::make_initial_particles(b);
+  const dem::ParticleSet pa = dem::make_initial_particles(a.dem, a);
+  const dem::ParticleSet pb = dem::make_initial_particles(b.dem, b);
   ASSERT_EQ(pa.size(), 2u + 50u + 20u);
   ASSERT_EQ(pb.size(), pa.size());
   for (std::size_t i = 0; i < pa.size(); ++i) {
@@ -313,22 +313,22 @@ material = "m"
   EXPECT_TRUE(p.output.write_walls);
   EXPECT_EQ(p.dem.gravity, (core::Vec3{0, 0, -9.81}));
   EXPECT_EQ(p.dem.fluid_density, 0.0);
-  EXPECT_EQ(p.dem.contact.normal, config::NormalLaw::hertz_jkr);
-  EXPECT_EQ(p.dem.contact.damping, config::NormalDamping::brilliantov);
-  EXPECT_EQ(p.dem.contact.tangential, config::TangentialLaw::spring_coulomb);
-  EXPECT_EQ(p.dem.contact.rolling, config::RollingLaw::spring_slider);
-  EXPECT_EQ(p.dem.integrator.kind, config::IntegratorKind::gear);
+  EXPECT_EQ(p.dem.contact.normal, dem::NormalLaw::hertz_jkr);
+  EXPECT_EQ(p.dem.contact.damping, dem::NormalDamping::brilliantov);
+  EXPECT_EQ(p.dem.contact.tangential, dem::TangentialLaw::spring_coulomb);
+  EXPECT_EQ(p.dem.contact.rolling, dem::RollingLaw::spring_slider);
+  EXPECT_EQ(p.dem.integrator.kind, dem::IntegratorKind::gear);
   EXPECT_EQ(p.dem.integrator.gear_order_translation, 4);
   EXPECT_EQ(p.dem.integrator.gear_order_rotation, 3);
   EXPECT_EQ(p.dem.neighbours.skin, 0.0);
   EXPECT_EQ(p.dem.neighbours.rebuild_fraction, 0.5);
-  const config::MaterialParams& m = p.dem.materials.at(0);
+  const dem::MaterialParams& m = p.dem.materials.at(0);
   EXPECT_EQ(m.poisson_ratio, 0.3);
   EXPECT_EQ(m.friction_static, 0.5);
   EXPECT_EQ(m.friction_dynamic, 0.4);
   EXPECT_EQ(m.dissipative_factor, 0.0);
-  const config::FillParams& f = p.dem.fills.at(0);
-  EXPECT_EQ(f.kind, config::FillKind::random);
+  const dem::FillParams& f = p.dem.fills.at(0);
+  EXPECT_EQ(f.kind, dem::FillKind::random);
   EXPECT_EQ(f.radius_spread, 0.0);
   EXPECT_EQ(f.seed, 1u);
   EXPECT_EQ(f.velocity, (core::Vec3{}));

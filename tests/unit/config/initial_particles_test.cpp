@@ -58,6 +58,11 @@ config::CaseParams load(const std::string& name, const std::string& extra,
   return config::load_case(d + "/case.toml");
 }
 
+/// The initial particles of a loaded case (its [dem] settings, errors naming its lines).
+dem::ParticleSet particles_of(const config::CaseParams& p) {
+  return dem::make_initial_particles(p.dem, p);
+}
+
 int line_containing(const std::string& text, const std::string& needle) {
   const std::size_t pos = text.find(needle);
   if (pos == std::string::npos) return 0;
@@ -87,7 +92,7 @@ seed = 42
 
 TEST(RandomFill, CountRegionNoOverlapRadiiMassAndSeed) {
   const config::CaseParams p = load("random", kRandom);
-  const dem::ParticleSet s = dem::make_initial_particles(p);
+  const dem::ParticleSet s = dem::make_initial_particles(p.dem, p);
   ASSERT_EQ(s.size(), 3000u);
   EXPECT_GE(min_gap(s), 0.0);
   double mean_r = 0;
@@ -114,10 +119,10 @@ TEST(RandomFill, CountRegionNoOverlapRadiiMassAndSeed) {
   EXPECT_NEAR(mean_r, 0.01, 1.3e-4);
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(mean_x[c], 0.5, 0.017);
 
-  const dem::ParticleSet again = dem::make_initial_particles(p);
+  const dem::ParticleSet again = dem::make_initial_particles(p.dem, p);
   config::CaseParams q = p;
   q.dem.fills[0].seed = 43;
-  const dem::ParticleSet other = dem::make_initial_particles(q);
+  const dem::ParticleSet other = dem::make_initial_particles(q.dem, q);
   ASSERT_EQ(other.size(), s.size());
   std::size_t moved = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -148,7 +153,7 @@ material = "glass"
   const std::string csv =
       "x,y,z,radius,vx,vy,vz,wx,wy,wz,material\n"
       "0.5,0.5,0.2,0.02,0,0,0,0,0,0,glass\n";
-  const dem::ParticleSet s = dem::make_initial_particles(load("avoid", extra, csv));
+  const dem::ParticleSet s = particles_of(load("avoid", extra, csv));
   ASSERT_EQ(s.size(), 151u);
   EXPECT_GE(min_gap(s), 0.0);  // includes the big CSV sphere (index 0)
   for (std::size_t i = 1; i < s.size(); ++i) {
@@ -167,7 +172,7 @@ TEST(RandomFill, TooFullRegionIsAnErrorNamingTheFill) {
         "\nradius = 0.01\nmaterial = \"glass\"\n";
     const config::CaseParams p = load("too_full", fill);
     try {
-      dem::make_initial_particles(p);
+      dem::make_initial_particles(p.dem, p);
       FAIL() << c;
     } catch (const InputError& e) {
       EXPECT_EQ(e.key(), "dem.fill[0].count") << e.what();
@@ -185,8 +190,7 @@ std::string lattice(const std::string& packing, int count, double width) {
 
 TEST(LatticeFill, CubicCapacityIsTheClosedForm) {
   // Sites per axis floor((L - 2r) / d) + 1 with d = 2r (1 + 1e-6): L = 0.1001 gives 5.
-  const dem::ParticleSet s =
-      dem::make_initial_particles(load("cubic", lattice("cubic", 125, 0.1001)));
+  const dem::ParticleSet s = particles_of(load("cubic", lattice("cubic", 125, 0.1001)));
   ASSERT_EQ(s.size(), 125u);
   const double d = 0.02 * (1 + 1e-6);
   EXPECT_NEAR(min_gap(s), d - 0.02, 1e-12);  // neighbours at the lattice spacing
@@ -197,7 +201,7 @@ TEST(LatticeFill, CubicCapacityIsTheClosedForm) {
     }
   const config::CaseParams p = load("cubic_full", lattice("cubic", 126, 0.1001));
   try {
-    dem::make_initial_particles(p);
+    dem::make_initial_particles(p.dem, p);
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.key(), "dem.fill[0].count");
@@ -217,22 +221,19 @@ int coordination(const dem::ParticleSet& s, std::size_t i, double d) {
 TEST(LatticeFill, HexagonalIsCloserPackedThanCubic) {
   // 0.2001^3 holds 10^3 = 1000 cubic sites; hexagonal close packing holds more.
   const double d = 0.02 * (1 + 1e-6);
-  const dem::ParticleSet hex =
-      dem::make_initial_particles(load("hex", lattice("hexagonal", 1100, 0.2001)));
+  const dem::ParticleSet hex = particles_of(load("hex", lattice("hexagonal", 1100, 0.2001)));
   ASSERT_EQ(hex.size(), 1100u);
   EXPECT_NEAR(min_gap(hex), d - 0.02, 1e-12);
   int max_hex = 0;
   for (std::size_t i = 0; i < hex.size(); ++i) max_hex = std::max(max_hex, coordination(hex, i, d));
   EXPECT_EQ(max_hex, 12);  // close packing: 12 touching neighbours in the interior
 
-  const dem::ParticleSet cubic =
-      dem::make_initial_particles(load("cubic1000", lattice("cubic", 1000, 0.2001)));
+  const dem::ParticleSet cubic = particles_of(load("cubic1000", lattice("cubic", 1000, 0.2001)));
   int max_cubic = 0;
   for (std::size_t i = 0; i < cubic.size(); ++i)
     max_cubic = std::max(max_cubic, coordination(cubic, i, d));
   EXPECT_EQ(max_cubic, 6);
-  EXPECT_THROW(dem::make_initial_particles(load("cubic1100", lattice("cubic", 1100, 0.2001))),
-               InputError);
+  EXPECT_THROW(particles_of(load("cubic1100", lattice("cubic", 1100, 0.2001))), InputError);
 }
 
 const std::string kCsvCase = "[dem.particles]\nfile = \"particles.csv\"\n";
@@ -246,7 +247,7 @@ TEST(CsvParticles, ColumnsInAnyOrderCommentsAndMaterials) {
       "# steel, 0.02, 9, 9, 9, 0, 0, 0, 0, 0, 0 (a row commented out)\n"
       "steel, 0.02, 0.5, 0.5, 0.5, 1, 2, 3, 4, 5, 6\r\n"
       "glass, 1e-2, 0.2, 0.3, 0.4, -1, -2, -3, 0, 0, +7.5\n";
-  const dem::ParticleSet s = dem::make_initial_particles(load("csv_ok", kCsvCase, csv));
+  const dem::ParticleSet s = particles_of(load("csv_ok", kCsvCase, csv));
   ASSERT_EQ(s.size(), 2u);
   EXPECT_EQ(s.material[0], 1);
   EXPECT_EQ(s.material[1], 0);
@@ -275,7 +276,7 @@ TEST_P(CsvErrors, NameFileLineAndKey) {
   const config::CaseParams p = load("csv_" + c.name, kCsvCase + c.extra, c.csv);
   const std::string csv_path = dir("csv_" + c.name) + "/particles.csv";
   try {
-    dem::make_initial_particles(p);
+    dem::make_initial_particles(p.dem, p);
     FAIL() << c.name;
   } catch (const InputError& e) {
     const std::string msg = e.what();
@@ -338,7 +339,7 @@ TEST(CsvParticles, TinyRadiiAreAccepted) {
   // 2 r_max = 1e-323 m: the overlap grid's inverse cell edge is infinite (tests/fuzz).
   const std::string csv =
       kHeader + "0.5,0.5,0.5,4.9e-324,0,0,0,0,0,0,glass\n0.25,0.5,0.5,5e-324,0,0,0,0,0,0,steel\n";
-  const dem::ParticleSet s = dem::make_initial_particles(load("csv_tiny", kCsvCase, csv));
+  const dem::ParticleSet s = particles_of(load("csv_tiny", kCsvCase, csv));
   ASSERT_EQ(s.size(), 2u);
   EXPECT_GT(s.radius[0], 0.0);
 }
@@ -369,7 +370,7 @@ TEST(CsvParticles, ParsedFromTextWithLinesAndMaterialIndices) {
 TEST(CsvParticles, MissingFileNamesTheCaseKey) {
   const config::CaseParams p = load("csv_missing", "[dem.particles]\nfile = \"nope.csv\"\n");
   try {
-    dem::make_initial_particles(p);
+    dem::make_initial_particles(p.dem, p);
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), p.source_file);
@@ -405,7 +406,7 @@ material = "soft"
   const double a0 = std::cbrt(9 * std::numbers::pi * 0.5 * r * r / (2 * e_eff));
   const double delta_c = 0.8255 * a0 * a0 / (3 * r);
   const config::CaseParams ok = load("skin_auto", soft);  // automatic skin 2e-4 >> delta_c
-  const dem::ParticleSet s = dem::make_initial_particles(ok);
+  const dem::ParticleSet s = dem::make_initial_particles(ok.dem, ok);
   // 0.8255 is the reference's 4-digit rounding of 3/48^(1/3) = 0.825482: half a unit in its
   // last digit is 0.00005 / 0.8255 = 6e-5 relative.
   EXPECT_NEAR(dem::max_jkr_detachment_distance(ok.dem, s), delta_c, 6e-5 * delta_c);
@@ -413,15 +414,14 @@ material = "soft"
   const std::string small = "[dem.neighbours]\nskin = 1e-5\n" + soft;
   const config::CaseParams bad = load("skin_small", small);
   try {
-    dem::make_initial_particles(bad);
+    dem::make_initial_particles(bad.dem, bad);
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.key(), "dem.neighbours.skin");
     EXPECT_EQ(e.line(), line_containing(case_text(small), "skin = 1e-5"));
     EXPECT_NE(std::string(e.what()).find("JKR detachment"), std::string::npos) << e.what();
   }
-  EXPECT_NO_THROW(
-      dem::make_initial_particles(load("skin_big", "[dem.neighbours]\nskin = 1.3e-5\n" + soft)));
+  EXPECT_NO_THROW(particles_of(load("skin_big", "[dem.neighbours]\nskin = 1.3e-5\n" + soft)));
 }
 
 }  // namespace

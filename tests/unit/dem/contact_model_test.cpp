@@ -10,14 +10,14 @@
 #include "dem/contact/pair_table.hpp"
 
 namespace tc = tumble::dem::contact;
-namespace cfg = tumble::config;
+namespace dem = tumble::dem;
 using tumble::core::Vec3;
 
 namespace {
 
-cfg::ContactModelParams slots(cfg::NormalLaw n, cfg::NormalDamping d, cfg::TangentialLaw t,
-                              cfg::RollingLaw r) {
-  cfg::ContactModelParams p;
+dem::ContactModelParams slots(dem::NormalLaw n, dem::NormalDamping d, dem::TangentialLaw t,
+                              dem::RollingLaw r) {
+  dem::ContactModelParams p;
   p.normal = n;
   p.damping = d;
   p.tangential = t;
@@ -53,8 +53,8 @@ tc::ContactGeometry sliding_rolling(double delta) {
   return g;
 }
 
-cfg::MaterialParams material(const std::string& name, double e, double nu, double scale) {
-  cfg::MaterialParams m;
+dem::MaterialParams material(const std::string& name, double e, double nu, double scale) {
+  dem::MaterialParams m;
   m.name = name;
   m.youngs_modulus = e;
   m.poisson_ratio = nu;
@@ -73,7 +73,7 @@ cfg::MaterialParams material(const std::string& name, double e, double nu, doubl
 }  // namespace
 
 TEST(ContactModel, RejectsSlotsWithoutANormalLaw) {
-  using cfg::NormalLaw, cfg::NormalDamping, cfg::TangentialLaw, cfg::RollingLaw;
+  using dem::NormalLaw, dem::NormalDamping, dem::TangentialLaw, dem::RollingLaw;
   EXPECT_THROW(tc::ContactModel(slots(NormalLaw::none, NormalDamping::none,
                                       TangentialLaw::spring_coulomb, RollingLaw::none)),
                tumble::core::Error);
@@ -85,15 +85,15 @@ TEST(ContactModel, RejectsSlotsWithoutANormalLaw) {
                tumble::core::Error);
   EXPECT_NO_THROW(tc::ContactModel(
       slots(NormalLaw::none, NormalDamping::none, TangentialLaw::none, RollingLaw::none)));
-  EXPECT_NO_THROW(tc::ContactModel(cfg::ContactModelParams{}));
+  EXPECT_NO_THROW(tc::ContactModel(dem::ContactModelParams{}));
 }
 
 TEST(ContactModel, SlotsSwitchOff) {
-  using cfg::NormalLaw, cfg::NormalDamping, cfg::TangentialLaw, cfg::RollingLaw;
+  using dem::NormalLaw, dem::NormalDamping, dem::TangentialLaw, dem::RollingLaw;
   const tc::PairProperties p = full_pair();
   const tc::ContactGeometry g = sliding_rolling(1e-6);
   tc::ContactHistory h1, h2, h3, h4;
-  const auto all = tc::ContactModel(cfg::ContactModelParams{}).evaluate(g, p, h1, 1e-6);
+  const auto all = tc::ContactModel(dem::ContactModelParams{}).evaluate(g, p, h1, 1e-6);
   const auto no_roll = tc::ContactModel(slots(NormalLaw::hertz_jkr, NormalDamping::brilliantov,
                                               TangentialLaw::spring_coulomb, RollingLaw::none))
                            .evaluate(g, p, h2, 1e-6);
@@ -116,14 +116,14 @@ TEST(ContactModel, SlotsSwitchOff) {
   EXPECT_EQ(h2.rolling_spring, Vec3{});
   EXPECT_FALSE(nothing.active);
   // describe() lists every slot with its state.
-  const std::string d = tc::ContactModel(cfg::ContactModelParams{}).describe();
+  const std::string d = tc::ContactModel(dem::ContactModelParams{}).describe();
   for (const char* key : {"hertz_jkr", "brilliantov", "spring_coulomb", "spring_slider"}) {
     EXPECT_NE(d.find(key), std::string::npos) << key;
   }
 }
 
 TEST(ContactModel, LostContactClearsHistory) {
-  const tc::ContactModel model{cfg::ContactModelParams{}};
+  const tc::ContactModel model{dem::ContactModelParams{}};
   const tc::PairProperties p = full_pair();  // W = 0: the contact ends at delta < 0
   tc::ContactHistory h;
   for (int k = 0; k < 10; ++k) model.evaluate(sliding_rolling(1e-6), p, h, 1e-6);
@@ -143,7 +143,7 @@ TEST(ContactModel, LostContactClearsHistory) {
 TEST(PairTable, CombinationRules) {
   // E_a = 1e9, nu_a = 0.25; E_b = 2e9, nu_b = 0.5 - 0.2 = 0.3:
   // 1/E = 0.9375e-9 + 0.455e-9 = 1.3925e-9 -> E = 7.18132854578e8 Pa.
-  const std::vector<cfg::MaterialParams> mats{material("glass", 1e9, 0.25, 1.0),
+  const std::vector<dem::MaterialParams> mats{material("glass", 1e9, 0.25, 1.0),
                                               material("steel", 2e9, 0.3, 3.0)};
   const tc::PairTable table(mats, {});
   const tc::PairProperties& ab = table.particle_pair(0, 1);
@@ -170,9 +170,9 @@ TEST(PairTable, CombinationRules) {
 }
 
 TEST(PairTable, AdhesionByNameSymmetric) {
-  const std::vector<cfg::MaterialParams> mats{
+  const std::vector<dem::MaterialParams> mats{
       material("a", 1e9, 0.3, 1.0), material("b", 1e9, 0.3, 1.0), material("c", 1e9, 0.3, 1.0)};
-  std::vector<cfg::AdhesionParams> ad(2);
+  std::vector<dem::AdhesionParams> ad(2);
   ad[0] = {"b", "a", 0.05};
   ad[1] = {"c", "c", 0.2};
   const tc::PairTable table(mats, ad);
@@ -188,7 +188,7 @@ TEST(PairTable, AdhesionByNameSymmetric) {
   EXPECT_THROW(tc::PairTable(mats, {{"a", "b", -0.1}}), tumble::core::Error);
   EXPECT_THROW(tc::PairTable(mats, {{"a", "b", 0.1}, {"b", "a", 0.2}}), tumble::core::Error);
   EXPECT_NO_THROW(tc::PairTable(mats, {{"a", "b", 0.1}, {"b", "a", 0.1}}));
-  std::vector<cfg::MaterialParams> bad = mats;
+  std::vector<dem::MaterialParams> bad = mats;
   bad[1].youngs_modulus = 0.0;
   EXPECT_THROW(tc::PairTable(bad, {}), tumble::core::Error);
 }

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "config/dem_params.hpp"
 #include "dem/contact/contact_model.hpp"
 #include "dem/contact/normal_jkr.hpp"
+#include "dem/dem_settings.hpp"
 
 namespace tc = tumble::dem::contact;
 using tumble::core::Vec3;
@@ -42,10 +42,10 @@ tc::ContactGeometry head_on(double delta, double rate = 0.0) {
   return g;
 }
 
-tumble::config::ContactModelParams normal_only() {
-  tumble::config::ContactModelParams m;
-  m.tangential = tumble::config::TangentialLaw::none;
-  m.rolling = tumble::config::RollingLaw::none;
+tumble::dem::ContactModelParams normal_only() {
+  tumble::dem::ContactModelParams m;
+  m.tangential = tumble::dem::TangentialLaw::none;
+  m.rolling = tumble::dem::RollingLaw::none;
   return m;
 }
 

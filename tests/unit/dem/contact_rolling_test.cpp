@@ -147,8 +147,8 @@ TEST(ContactRolling, PairTorquesCancelAndNeverDoPositiveWork) {
   // Rolling only (no tangential law): torque_i + torque_j = 0 exactly, and the rolling
   // dashpot never feeds energy into the relative rotation: M_i . (w_i - w_j) <= 0 for a
   // fresh spring, for random directions of n and w.
-  tumble::config::ContactModelParams mp;
-  mp.tangential = tumble::config::TangentialLaw::none;
+  tumble::dem::ContactModelParams mp;
+  mp.tangential = tumble::dem::TangentialLaw::none;
   const tc::ContactModel model(mp);
   tc::PairProperties p = rolling_pair();
   std::mt19937 rng(7);

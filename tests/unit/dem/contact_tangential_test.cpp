@@ -176,9 +176,9 @@ TEST(ContactTangential, TorquesActAtTheContactPoint) {
 TEST(ContactTangential, ModelAddsFrictionToTheNormalForce) {
   // Through ContactModel: Hertz normal force plus a sticking tangential force; the tangential
   // force is in the plane and the torque on i is -R_i n x F^t.
-  tumble::config::ContactModelParams m;
-  m.rolling = tumble::config::RollingLaw::none;
-  m.damping = tumble::config::NormalDamping::none;
+  tumble::dem::ContactModelParams m;
+  m.rolling = tumble::dem::RollingLaw::none;
+  m.damping = tumble::dem::NormalDamping::none;
   const tc::ContactModel model(m);
   tc::PairProperties p = friction_pair();
   tc::ContactGeometry g;

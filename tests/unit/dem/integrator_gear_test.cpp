@@ -19,7 +19,7 @@ namespace tumble::dem {
 namespace {
 
 TEST(IntegratorFactory, ValidatesGearOrders) {
-  config::IntegratorParams p;  // defaults: gear, 4 / 3
+  dem::IntegratorParams p;  // defaults: gear, 4 / 3
   auto def = make_integrator(p);
   auto* gear = dynamic_cast<GearIntegrator*>(def.get());
   ASSERT_NE(gear, nullptr);
@@ -39,7 +39,7 @@ TEST(IntegratorFactory, ValidatesGearOrders) {
     p.gear_order_translation = p.gear_order_rotation = k;
     EXPECT_NO_THROW(make_integrator(p));
   }
-  p.kind = config::IntegratorKind::velocity_verlet;
+  p.kind = dem::IntegratorKind::velocity_verlet;
   p.gear_order_translation = 9;  // ignored for Verlet
   auto vv = make_integrator(p);
   EXPECT_NE(dynamic_cast<VelocityVerlet*>(vv.get()), nullptr);

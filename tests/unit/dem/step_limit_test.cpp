@@ -13,9 +13,9 @@
 #include <numbers>
 #include <vector>
 
-#include "config/dem_params.hpp"
 #include "dem/contact/normal_jkr.hpp"
 #include "dem/contact/pair_table.hpp"
+#include "dem/dem_settings.hpp"
 #include "dem/dem_system.hpp"
 #include "dem/integrator.hpp"
 
@@ -24,9 +24,9 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-config::MaterialParams material(const std::string& name, double youngs, double nu, double rho,
-                                double damping = 0) {
-  config::MaterialParams m;
+dem::MaterialParams material(const std::string& name, double youngs, double nu, double rho,
+                             double damping = 0) {
+  dem::MaterialParams m;
   m.name = name;
   m.youngs_modulus = youngs;
   m.poisson_ratio = nu;
@@ -36,12 +36,12 @@ config::MaterialParams material(const std::string& name, double youngs, double n
 }
 
 /// A DEM-only set-up without gravity, friction or rolling (head-on impacts).
-config::DemParams impact_params(double dt, double damping = 0) {
-  config::DemParams p;
+dem::DemParams impact_params(double dt, double damping = 0) {
+  dem::DemParams p;
   p.materials = {material("glassy", 1e8, 0.3, 2500, damping)};
-  p.contact.tangential = config::TangentialLaw::none;
-  p.contact.rolling = config::RollingLaw::none;
-  if (damping == 0) p.contact.damping = config::NormalDamping::none;
+  p.contact.tangential = dem::TangentialLaw::none;
+  p.contact.rolling = dem::RollingLaw::none;
+  if (damping == 0) p.contact.damping = dem::NormalDamping::none;
   p.gravity = {0, 0, 0};
   p.domain_min = {-1, -1, -1};
   p.domain_max = {1, 1, 1};
@@ -119,7 +119,7 @@ TEST(StepLimitHertz, MatchesTwoSphereImpactInTheDem) {
   // show a wrong constant (2.87 vs 2.8683).
   omp_set_num_threads(1);
   const double r = 1e-3, v = 0.5;
-  config::DemParams p = impact_params(1.0);
+  dem::DemParams p = impact_params(1.0);
   ParticleSet ps;
   ps.add(1, {-r - 1e-6, 0, 0}, r, 0, 2500, {0.5 * v, 0, 0});
   ps.add(2, {r + 1e-6, 0, 0}, r, 0, 2500, {-0.5 * v, 0, 0});
@@ -145,11 +145,11 @@ TEST(StepLimitHertz, MatchesSphereWallImpactInTheDem) {
   // the sphere's: E* is nearly the sphere's E / (1 - nu^2)).
   omp_set_num_threads(1);
   const double r = 2e-3, v = 1.0;
-  config::DemParams p = impact_params(1.0);
+  dem::DemParams p = impact_params(1.0);
   p.materials.push_back(material("steel", 2e11, 0.29, 7800));
-  config::WallParams floor;
+  dem::WallParams floor;
   floor.name = "floor";
-  floor.kind = config::WallKind::plane;
+  floor.kind = dem::WallKind::plane;
   floor.material = "steel";
   floor.point = {0, 0, 0};
   floor.normal = {0, 0, 1};
@@ -254,7 +254,7 @@ TEST(StepLimitJkr, ImpactRadiusBalancesTheWorkOfTheContactLaw) {
 /// x'' = -x - 2 zeta x' (omega = 1, so dt = h), with the load taken at the predicted state as
 /// DemSystem does; measured over the second half of n steps, or of the steps before the
 /// amplitude passes 1e100 (a fast blow-up).
-double measured_growth(const config::IntegratorParams& ip, double h, double zeta, int n) {
+double measured_growth(const dem::IntegratorParams& ip, double h, double zeta, int n) {
   ParticleSet ps;
   ps.add(0, {1, 0, 0}, 1.0, 0, 3.0 / (4.0 * kPi));  // mass 1
   std::unique_ptr<TimeIntegrator> integ = make_integrator(ip);
@@ -283,23 +283,23 @@ TEST(StepLimitStability, TableMatchesTheIntegrators) {
   // The growth is measured over 2000..4000 steps; transients of the non-normal step matrices
   // decay much faster. 5 % slack on 1e-3.
   omp_set_num_threads(1);
-  std::vector<config::IntegratorParams> kinds(4);
-  kinds[0].kind = config::IntegratorKind::velocity_verlet;
+  std::vector<dem::IntegratorParams> kinds(4);
+  kinds[0].kind = dem::IntegratorKind::velocity_verlet;
   for (int k = 3; k <= 5; ++k) kinds[k - 2].gear_order_translation = k;
-  for (const config::IntegratorParams& ip : kinds) {
+  for (const dem::IntegratorParams& ip : kinds) {
     for (double zeta : {0.0, 0.1 - 1e-9, 0.3 - 1e-9, 0.7 - 1e-9, 1.0, 2.0}) {
       const double h = stable_omega_dt(ip, zeta);
       const double at = measured_growth(ip, h, zeta, 4000);
       const double above = measured_growth(ip, 1.15 * h, zeta, 4000);
       std::printf("%s order %d zeta %.2f: h_crit %.4f growth %.2e, at 1.15 h_crit %.2e\n",
-                  ip.kind == config::IntegratorKind::gear ? "gear" : "verlet",
+                  ip.kind == dem::IntegratorKind::gear ? "gear" : "verlet",
                   ip.gear_order_translation, zeta, h, at, above);
       EXPECT_LT(at, 1.05e-3) << "order " << ip.gear_order_translation << " zeta " << zeta;
       EXPECT_GT(above, 1e-3) << "order " << ip.gear_order_translation << " zeta " << zeta;
     }
   }
   // Lookup: the smaller neighbour; the tail scales as 1/zeta.
-  config::IntegratorParams gear;  // default: 5 values
+  dem::IntegratorParams gear;  // default: 5 values
   EXPECT_DOUBLE_EQ(stable_omega_dt(gear, 0.0), 0.601);
   EXPECT_DOUBLE_EQ(stable_omega_dt(gear, 0.31), 0.378);
   EXPECT_DOUBLE_EQ(stable_omega_dt(gear, 4.0), 0.147 / 4.0);
@@ -318,7 +318,7 @@ TEST(StepLimitStability, DampedImpactAtAndAboveTheLimit) {
   ps.add(1, {-r - 1e-6, 0, 0}, r, 0, 2500, {0.5 * v, 0, 0});
   ps.add(2, {r + 1e-6, 0, 0}, r, 0, 2500, {-0.5 * v, 0, 0});
   const PairEstimate hertz = estimate_step_limit(impact_params(1.0), ps, 0.0).pairs.at(0);
-  config::DemParams p = impact_params(1.0, 2.0 * 0.5 / hertz.omega);
+  dem::DemParams p = impact_params(1.0, 2.0 * 0.5 / hertz.omega);
   const PairEstimate e = estimate_step_limit(p, ps, 0.0).pairs.at(0);
   ASSERT_NEAR(e.damping_ratio, 0.5, 1e-12);
   const auto restitution = [&](double dt) {
@@ -335,12 +335,12 @@ TEST(StepLimitStability, DampedImpactAtAndAboveTheLimit) {
   EXPECT_GT(above / reference, 1.5);
 }
 
-config::DemParams small_case() {
-  config::DemParams p;
+dem::DemParams small_case() {
+  dem::DemParams p;
   p.materials = {material("glass", 2e7, 0.3, 2500, 1e-5), material("steel", 2e8, 0.3, 7800, 1e-5)};
-  config::WallParams box;
+  dem::WallParams box;
   box.name = "box";
-  box.kind = config::WallKind::box;
+  box.kind = dem::WallKind::box;
   box.material = "steel";
   box.box_min = {0, 0, 0};
   box.box_max = {0.1, 0.1, 0.2};
@@ -352,7 +352,7 @@ config::DemParams small_case() {
 }
 
 TEST(StepLimitCase, SpeedBoundPairsAndRadii) {
-  config::DemParams p = small_case();
+  dem::DemParams p = small_case();
   p.gravity = {0, -3, -4};  // |b| = 5, tilted: H = (3 * 0.1 + 4 * 0.2) / 5 = 0.22 m
   p.fluid_density = 1000;   // g' = 5 |1 - 1000/2500| = 3 (glass only: steel has no particles)
   p.walls[0].velocity = {0.3, 0, 0.4};  // a conveyor-like surface speed of 0.5 m/s
@@ -397,7 +397,7 @@ TEST(StepLimitCase, SpeedBoundPairsAndRadii) {
 }
 
 TEST(StepLimitCase, RulesWarnAndRefuse) {
-  config::DemParams p = small_case();
+  dem::DemParams p = small_case();
   ParticleSet ps;
   ps.add(0, {0.05, 0.05, 0.05}, 1e-3, 0, 2500);
   ps.add(1, {0.05, 0.05, 0.10}, 1e-3, 0, 2500);
@@ -417,7 +417,7 @@ TEST(StepLimitCase, RulesWarnAndRefuse) {
   EXPECT_NE(s.refusal().find("glass-glass"), std::string::npos) << s.refusal();
   // Without a normal law nothing collides; without motion there is no contact time but the
   // Rayleigh time still bounds the step.
-  p.contact.normal = config::NormalLaw::none;
+  p.contact.normal = dem::NormalLaw::none;
   s = estimate_step_limit(p, ps, 0.0);
   EXPECT_TRUE(s.pairs.empty());
   EXPECT_TRUE(s.rayleigh.empty());

@@ -10,9 +10,9 @@ using tumble::core::Vec3;
 using namespace tumble::dem;
 
 namespace {
-tumble::config::DemParams params_with(tumble::config::WallParams w) {
-  tumble::config::DemParams p;
-  tumble::config::MaterialParams m;
+tumble::dem::DemParams params_with(tumble::dem::WallParams w) {
+  tumble::dem::DemParams p;
+  tumble::dem::MaterialParams m;
   m.name = "steel";
   p.materials.push_back(m);
   w.material = "steel";
@@ -24,9 +24,9 @@ constexpr double kTol = 1e-14;
 }  // namespace
 
 TEST(Walls, BoxExpandsIntoSixInwardPlanes) {
-  tumble::config::WallParams w;
+  tumble::dem::WallParams w;
   w.name = "box";
-  w.kind = tumble::config::WallKind::box;
+  w.kind = tumble::dem::WallKind::box;
   w.box_min = {0, 0, 0};
   w.box_max = {1, 2, 3};
   const auto s = make_wall_surfaces(params_with(w));
@@ -44,9 +44,9 @@ TEST(Walls, BoxExpandsIntoSixInwardPlanes) {
 }
 
 TEST(Walls, CylinderInsideAndOutside) {
-  tumble::config::WallParams w;
+  tumble::dem::WallParams w;
   w.name = "tube";
-  w.kind = tumble::config::WallKind::cylinder;
+  w.kind = tumble::dem::WallKind::cylinder;
   w.point = {1, 1, 0};
   w.axis = {0, 0, 2};  // not unit: must be normalised
   w.radius = 0.5;
@@ -61,9 +61,9 @@ TEST(Walls, CylinderInsideAndOutside) {
 }
 
 TEST(Walls, RevolutionWithConstantProfileIsACylinder) {
-  tumble::config::WallParams w;
+  tumble::dem::WallParams w;
   w.name = "rev";
-  w.kind = tumble::config::WallKind::revolution;
+  w.kind = tumble::dem::WallKind::revolution;
   w.point = {0, 0, 0};
   w.axis = {0, 0, 1};
   w.profile = {{-1.0, 0.4}, {0.0, 0.4}, {2.0, 0.4}};
@@ -81,9 +81,9 @@ TEST(Walls, RevolutionWithConstantProfileIsACylinder) {
 TEST(Walls, RevolutionConeDistanceIsPerpendicular) {
   // r(s) = 1 - s/2 for s in [0, 1]: the distance from an interior point to the cone is the
   // perpendicular distance in the meridional plane, (r(s) - rho) cos(atan(1/2)).
-  tumble::config::WallParams w;
+  tumble::dem::WallParams w;
   w.name = "cone";
-  w.kind = tumble::config::WallKind::revolution;
+  w.kind = tumble::dem::WallKind::revolution;
   w.axis = {0, 0, 1};
   w.profile = {{0.0, 1.0}, {1.0, 0.5}};
   const auto s = make_wall_surfaces(params_with(w));

@@ -36,9 +36,9 @@ fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
-config::DemParams params(config::IntegratorKind kind) {
-  config::DemParams p;
-  config::MaterialParams m;
+dem::DemParams params(dem::IntegratorKind kind) {
+  dem::DemParams p;
+  dem::MaterialParams m;
   m.name = "glass";
   m.youngs_modulus = 2e7;
   m.density = 2500;
@@ -50,7 +50,7 @@ config::DemParams params(config::IntegratorKind kind) {
   m.dissipative_factor = 1e-5;
   p.materials.push_back(m);
   p.adhesion.push_back({"glass", "glass", 0.05, 0});
-  config::WallParams w;
+  dem::WallParams w;
   w.name = "floor";
   w.material = "glass";
   w.work_of_adhesion = 0.02;
@@ -136,7 +136,7 @@ void expect_same_state(const dem::DemState& a, const dem::DemState& b) {
   EXPECT_EQ(a.statistics.pair_list_size, b.statistics.pair_list_size);
 }
 
-io::Checkpoint stepped_checkpoint(config::IntegratorKind kind) {
+io::Checkpoint stepped_checkpoint(dem::IntegratorKind kind) {
   dem::DemSystem sys(params(kind), cluster());
   for (int k = 0; k < 100; ++k) sys.step();
   io::Checkpoint c;
@@ -163,7 +163,7 @@ std::string read_error(const fs::path& path) {
 
 }  // namespace
 
-class CheckpointRoundTrip : public ::testing::TestWithParam<config::IntegratorKind> {};
+class CheckpointRoundTrip : public ::testing::TestWithParam<dem::IntegratorKind> {};
 
 TEST_P(CheckpointRoundTrip, EveryFieldReadsBackBitwise) {
   const io::Checkpoint c = stepped_checkpoint(GetParam());
@@ -191,13 +191,13 @@ TEST_P(CheckpointRoundTrip, RestoredSystemSavesTheSameState) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Integrators, CheckpointRoundTrip,
-                         ::testing::Values(config::IntegratorKind::gear,
-                                           config::IntegratorKind::velocity_verlet));
+                         ::testing::Values(dem::IntegratorKind::gear,
+                                           dem::IntegratorKind::velocity_verlet));
 
 TEST(CheckpointWriter, NumbersFilesAndPointsLatestAtTheNewest) {
   const fs::path dir = fresh_dir("writer");
   io::CheckpointWriter w(dir);
-  io::Checkpoint c = stepped_checkpoint(config::IntegratorKind::gear);
+  io::Checkpoint c = stepped_checkpoint(dem::IntegratorKind::gear);
   for (std::int64_t k = 0; k < 3; ++k) {
     c.index = k;
     c.dem->time = 0.5 * static_cast<double>(k);
@@ -228,7 +228,7 @@ TEST(CheckpointRead, BadFilesAreInputErrorsNamingTheProblem) {
   }
   EXPECT_NE(read_error(dir / "other.h5").find("not a tumble checkpoint"), std::string::npos);
 
-  const io::Checkpoint c = stepped_checkpoint(config::IntegratorKind::gear);
+  const io::Checkpoint c = stepped_checkpoint(dem::IntegratorKind::gear);
   const hsize_t n = c.dem->particles.size();
   auto edited = [&](const std::string& name, auto&& edit) {
     const fs::path p = dir / name;
@@ -259,16 +259,16 @@ TEST(CheckpointRead, BadFilesAreInputErrorsNamingTheProblem) {
 }
 
 TEST(CheckpointCompatibility, MismatchesAreNamedAndRefused) {
-  const io::Checkpoint c = stepped_checkpoint(config::IntegratorKind::gear);
+  const io::Checkpoint c = stepped_checkpoint(dem::IntegratorKind::gear);
   // Same count, other ids.
   dem::ParticleSet other = cluster();
   for (auto& id : other.id) id -= 100;
-  dem::DemSystem renumbered(params(config::IntegratorKind::gear), other);
+  dem::DemSystem renumbered(params(dem::IntegratorKind::gear), other);
   EXPECT_EQ(renumbered.check_compatible(*c.dem),
             "particle ids differ: particle 0 has id 100 in the checkpoint, 0 in the case");
   EXPECT_THROW(renumbered.restore_state(*c.dem), core::Error);
   // Other Gear orders.
-  config::DemParams p43 = params(config::IntegratorKind::gear);
+  dem::DemParams p43 = params(dem::IntegratorKind::gear);
   p43.integrator.gear_order_translation = 4;
   p43.integrator.gear_order_rotation = 3;
   dem::DemSystem gear43(p43, cluster());
@@ -279,7 +279,7 @@ TEST(CheckpointCompatibility, MismatchesAreNamedAndRefused) {
   dem::DemState bad = *c.dem;
   bad.pair_history.push_back({100, 100 + 7 * 7, {}});
   bad.pair_history.back().history.flags = dem::contact::HistoryFlag::bonded;
-  dem::DemSystem fresh(params(config::IntegratorKind::gear), cluster());
+  dem::DemSystem fresh(params(dem::IntegratorKind::gear), cluster());
   try {
     fresh.restore_state(bad);
     ADD_FAILURE() << "restore_state accepted a pair that is not in the list";
@@ -365,7 +365,7 @@ io::FluidCheckpoint small_fluid(double time) {
 /// The one format of every kind of run: a coupled checkpoint carries /dem, /fluid,
 /// /time_stepping and /coupling and reads back exactly, with the clock at the root.
 TEST(CheckpointFormat, CoupledCheckpointRoundTripsEveryGroup) {
-  io::Checkpoint c = stepped_checkpoint(config::IntegratorKind::gear);
+  io::Checkpoint c = stepped_checkpoint(dem::IntegratorKind::gear);
   c.kind = "coupled";
   c.fluid = small_fluid(c.time);
   c.fluid_stepping = {0.01, "fractional_step_theta", 0.0};
@@ -416,7 +416,7 @@ TEST(CheckpointFormat, AFluidCheckpointHasNoDemGroup) {
 
 TEST(CheckpointFormat, VersionOneIsRefusedSayingWhy) {
   const fs::path dir = fresh_dir("format_v1");
-  const io::Checkpoint c = stepped_checkpoint(config::IntegratorKind::gear);
+  const io::Checkpoint c = stepped_checkpoint(dem::IntegratorKind::gear);
   const fs::path p = dir / "v1.h5";
   io::write_checkpoint(p, c);
   {

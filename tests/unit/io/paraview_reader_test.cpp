@@ -76,7 +76,7 @@ TEST(ParaViewReader, OpensParticleFramesAndWalls) {
     writer.write(times[k], p);
   }
   // Box [0,1]^3 as six planes, plus a cylinder R = 0.25 along z: area 6 + n 2R sin(pi/n) * 1.
-  tumble::config::DemParams params;
+  tumble::dem::DemParams params;
   params.domain_max = {1, 1, 1};
   std::vector<tumble::dem::WallSurface> walls;
   for (int k = 0; k < 6; ++k) {

@@ -27,8 +27,8 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-tumble::config::DemParams domain(Vec3 lo, Vec3 hi) {
-  tumble::config::DemParams p;
+tumble::dem::DemParams domain(Vec3 lo, Vec3 hi) {
+  tumble::dem::DemParams p;
   p.domain_min = lo;
   p.domain_max = hi;
   return p;
@@ -126,8 +126,8 @@ TEST(WallMesh, ObliqueFaceAndOutsidePlanes) {
 // area is 2(ab + bc + ca) and each face's normal points inwards (towards the box centre).
 TEST(WallMesh, BoxFacesAreClippedToTheBox) {
   auto params = domain({-1, -1, -1}, {3, 3, 3});
-  tumble::config::WallParams box;
-  box.kind = tumble::config::WallKind::box;
+  tumble::dem::WallParams box;
+  box.kind = tumble::dem::WallKind::box;
   box.box_min = {0, 0, 0};
   box.box_max = {0.5, 1.0, 2.0};
   params.walls.push_back(box);

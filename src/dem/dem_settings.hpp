@@ -1,5 +1,7 @@
-/// Typed, validated parameters of the particle (DEM) part of a case, in SI units.
-/// Filled only by the schema in case_schema.cpp; every field documented in docs/case-file.md.
+/// The settings of the particle (DEM) part of a case, in SI units: the dem module's own plain
+/// structs and option enums, with the case-file spellings of the enums (core/enum_names.hpp).
+/// config/ reads the [dem] tables straight into them (config/dem_schema.cpp; every field in
+/// docs/case-file.md); code may also build them directly. Standard headers and core only.
 /// Contact laws: seed (P6)-(P21); integrators and neighbour search: seed 5.2, 5.3.
 #pragma once
 
@@ -8,10 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.hpp"
 #include "core/vec3.hpp"
 
-namespace tumble::config {
+namespace tumble::dem {
 
+using core::EnumNames;
 using core::Vec3;
 
 /// One material [[dem.materials]].
@@ -38,11 +42,23 @@ struct AdhesionParams {
   int line = 0;  ///< case-file line of the [[dem.adhesion]] entry (0: none)
 };
 
-/// Slot selection of the contact model [dem.contact] (DESIGN.md section 6).
-enum class NormalLaw { hertz_jkr, none };           ///< (P7)-(P12); W = 0 gives Hertz
-enum class NormalDamping { brilliantov, none };     ///< (P13)
-enum class TangentialLaw { spring_coulomb, none };  ///< (P14)-(P16)
-enum class RollingLaw { spring_slider, none };      ///< (P17)-(P21)
+/// Slot selection of the contact model [dem.contact] (DESIGN.md section 6): the normal law
+/// (P7)-(P12) (W = 0 gives Hertz), the normal damping (P13), the tangential law (P14)-(P16)
+/// and the rolling law (P17)-(P21), each with its case-file spellings.
+enum class NormalLaw { hertz_jkr, none };
+constexpr auto enum_names(NormalLaw) { return core::in_order<NormalLaw>({"hertz_jkr", "none"}); }
+enum class NormalDamping { brilliantov, none };
+constexpr auto enum_names(NormalDamping) {
+  return core::in_order<NormalDamping>({"brilliantov", "none"});
+}
+enum class TangentialLaw { spring_coulomb, none };
+constexpr auto enum_names(TangentialLaw) {
+  return core::in_order<TangentialLaw>({"spring_coulomb", "none"});
+}
+enum class RollingLaw { spring_slider, none };
+constexpr auto enum_names(RollingLaw) {
+  return core::in_order<RollingLaw>({"spring_slider", "none"});
+}
 
 struct ContactModelParams {
   NormalLaw normal = NormalLaw::hertz_jkr;
@@ -52,6 +68,9 @@ struct ContactModelParams {
 };
 
 enum class WallKind { plane, box, cylinder, revolution };
+constexpr auto enum_names(WallKind) {
+  return core::in_order<WallKind>({"plane", "box", "cylinder", "revolution"});
+}
 
 /// One wall [[dem.walls]]. Which fields are read depends on kind.
 struct WallParams {
@@ -75,6 +94,9 @@ struct WallParams {
 };
 
 enum class IntegratorKind { gear, velocity_verlet };
+constexpr auto enum_names(IntegratorKind) {
+  return core::in_order<IntegratorKind>({"gear", "velocity_verlet"});
+}
 
 struct IntegratorParams {
   IntegratorKind kind = IntegratorKind::gear;
@@ -94,8 +116,12 @@ struct ParticleFileParams {
 };
 
 enum class FillKind { random, lattice };
+constexpr auto enum_names(FillKind) { return core::in_order<FillKind>({"random", "lattice"}); }
 /// Lattice of a kind = "lattice" fill: simple cubic, or hexagonal close packing (ABAB layers).
 enum class LatticePacking { cubic, hexagonal };
+constexpr auto enum_names(LatticePacking) {
+  return core::in_order<LatticePacking>({"cubic", "hexagonal"});
+}
 
 /// A seeded fill of an axis-aligned region [[dem.fill]] without overlaps.
 struct FillParams {
@@ -132,4 +158,4 @@ struct DemParams {
   double dt = 0;                    ///< DEM step dt_D [s], > 0
 };
 
-}  // namespace tumble::config
+}  // namespace tumble::dem
