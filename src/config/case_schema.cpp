@@ -52,16 +52,6 @@ const KeyTable<OutputParams>& output_keys() {
 
 namespace {
 
-void read_run(TableReader r, RunParams& run) {
-  read_keys(r, run_keys(), run);
-  r.finish();
-}
-
-void read_output(TableReader r, OutputParams& out) {
-  read_keys(r, output_keys(), out);
-  r.finish();
-}
-
 CaseParams read_case(const std::shared_ptr<const toml::table>& root_table,
                      const std::string& file) {
   CaseParams p;
@@ -71,8 +61,8 @@ CaseParams read_case(const std::shared_ptr<const toml::table>& root_table,
   // Top-level keys first, so that a misspelt table name is reported as such.
   root.declare({"run", "output", "dem", "mesh", "fluid", "coupling"});
   root.finish();
-  read_run(root.table("run"), p.run);
-  read_output(root.table("output"), p.output);
+  read_table(root.table("run"), run_keys(), p.run);
+  read_table(root.table("output"), output_keys(), p.output);
   if (root.has("fluid") && !root.has("mesh"))
     root.fail("fluid", "a [fluid] needs a [mesh] table (the hexahedral mesh it is solved on)");
   // [dem] may be left out only by a case with a [mesh] (fluid only).

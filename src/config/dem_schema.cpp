@@ -88,6 +88,25 @@ const KeyTable<dem::MaterialParams>& material_keys() {
   return keys;
 }
 
+const KeyTable<dem::AdhesionParams>& adhesion_keys() {
+  using A = dem::AdhesionParams;
+  static const KeyTable<A> keys = {
+      custom_key<A>(
+          "materials", "required", "2 material names (may be equal)", "the pair",
+          [](TableReader& r, A& a) {
+            const std::vector<std::string> names = r.strings("materials", 2);
+            a.material_a = names[0];
+            a.material_b = names[1];
+          },
+          [](const A& a) {
+            return "[" + toml_text::str(a.material_a) + ", " + toml_text::str(a.material_b) + "]";
+          }),
+      number_key("work_of_adhesion", &A::work_of_adhesion, Need::required, non_negative(),
+                 "W_PP (P8)-(P12) [J/m^2]"),
+  };
+  return keys;
+}
+
 }  // namespace tumble::config
 
 namespace tumble::config::schema {
@@ -110,16 +129,6 @@ void read_contact(TableReader r, dem::ContactModelParams& c) {
       r.fail("normal", "'none' leaves no normal force, but the slots " + on +
                            " depend on it: set them to 'none' as well");
   }
-}
-
-void read_integrator(TableReader r, dem::IntegratorParams& g) {
-  read_keys(r, integrator_keys(), g);
-  r.finish();
-}
-
-void read_neighbours(TableReader r, dem::NeighbourParams& n) {
-  read_keys(r, neighbour_keys(), n);
-  r.finish();
 }
 
 dem::MaterialParams read_material(TableReader r, const dem::ContactModelParams& c) {
@@ -148,12 +157,9 @@ void read_adhesion(TableReader& dem, dem::DemParams& out) {
   for (TableReader r : dem.tables("adhesion")) {
     dem::AdhesionParams a;
     a.line = r.line();
-    const std::vector<std::string> names = r.strings("materials", 2);
-    material_index(out, r, "materials", names[0]);
-    material_index(out, r, "materials", names[1]);
-    a.material_a = names[0];
-    a.material_b = names[1];
-    a.work_of_adhesion = r.number("work_of_adhesion", std::nullopt, non_negative());
+    read_keys(r, adhesion_keys(), a);
+    material_index(out, r, "materials", a.material_a);
+    material_index(out, r, "materials", a.material_b);
     r.finish();
     for (const dem::AdhesionParams& b : out.adhesion) {
       const bool same = (a.material_a == b.material_a && a.material_b == b.material_b) ||
@@ -190,8 +196,8 @@ void read_dem(TableReader& d, dem::DemParams& out) {
       d.fail("domain_max", fmt::format("component {} ({}) must be > domain_min's ({})", c,
                                        out.domain_max[c], out.domain_min[c]));
   read_contact(d.table("contact"), out.contact);
-  read_integrator(d.table("integrator"), out.integrator);
-  read_neighbours(d.table("neighbours"), out.neighbours);
+  read_table(d.table("integrator"), integrator_keys(), out.integrator);
+  read_table(d.table("neighbours"), neighbour_keys(), out.neighbours);
 
   for (TableReader r : d.tables("materials")) {
     dem::MaterialParams m = read_material(r, out.contact);

@@ -28,110 +28,173 @@ const KeyTable<FluidParams>& fluid_keys() {
   return keys;
 }
 
+const KeyTable<FluidTimeParams>& fluid_time_keys() {
+  using T = FluidTimeParams;
+  static const KeyTable<T> keys = {
+      number_key("dt", &T::dt, Need::required, positive(), "macro time step K [s]"),
+      enum_key("scheme", &T::scheme, "time scheme (fluid/time_scheme.hpp)"),
+      optional_number_key("cfl", &T::cfl, positive(),
+                          "each step min(dt, cfl min_T h_T / |u_T|) (fluid-only cases)"),
+      optional_number_key("steady_tol", &T::steady_tol, Bound{0.0, 1.0, true, true},
+                          "stop once the relative velocity change of a step falls below it"),
+  };
+  return keys;
+}
+
+const KeyTable<FluidStabilisationParams>& fluid_stabilisation_keys() {
+  using S = FluidStabilisationParams;
+  using Kind = fem::ConvectionOptions::Stabilisation;
+  auto kind_is = [](Kind k, const char* applies_to) {
+    return std::pair{std::function<bool(const S&)>([=](const S& s) { return s.kind == k; }),
+                     std::function<std::string(const S&)>([=](const S& s) {
+                       return "not used with kind = '" + std::string(core::to_string(s.kind)) +
+                              "' (applies to " + applies_to + ")";
+                     })};
+  };
+  const auto sd = kind_is(Kind::streamline_diffusion, "'streamline_diffusion'");
+  const auto upwind = kind_is(Kind::upwind, "'upwind'");
+  const auto not_upwind =
+      std::pair{std::function<bool(const S&)>([](const S& s) { return s.kind != Kind::upwind; }),
+                kind_is(Kind::upwind, "'streamline_diffusion' and 'none'").second};
+  static const KeyTable<S> keys = {
+      enum_key("kind", &S::kind, "the stabilisation of the convection K(u)"),
+      only_if(number_key("delta_star", &S::delta_star, Need::defaulted, non_negative(),
+                         "streamline diffusion delta*; 0 = Galerkin"),
+              sd.first, sd.second),
+      only_if(enum_key("local_h", &S::local_h, "h_T of the streamline diffusion"), sd.first,
+              sd.second),
+      only_if(enum_key("velocity_scale", &S::velocity_scale, "U in delta_T"), sd.first, sd.second),
+      only_if(number_key("upwind_theta", &S::upwind_theta, Need::defaulted, any_number(),
+                         "Samarskij parameter of the upwind"),
+              upwind.first, upwind.second),
+      only_if(enum_key("form", &S::form, "form of the Galerkin convection term"), not_upwind.first,
+              not_upwind.second),
+  };
+  return keys;
+}
+
+const KeyTable<FluidNonlinearParams>& fluid_nonlinear_keys() {
+  using N = FluidNonlinearParams;
+  static const KeyTable<N> keys = {
+      number_key("rel_tol", &N::rel_tol, Need::defaulted, Bound{0.0, 1.0, false, true},
+                 "converged when ||defect|| <= rel_tol ||initial defect||"),
+      number_key("abs_tol", &N::abs_tol, Need::defaulted, non_negative(),
+                 "... or ||defect|| <= abs_tol"),
+      integer_key("max_iter", &N::max_iter, Need::defaulted, 1, 10000, "iteration limit"),
+      integer_key("min_iter", &N::min_iter, Need::defaulted, 0, 10000,
+                  "iterations done at least (<= max_iter)"),
+      number_key("damping", &N::damping, Need::defaulted, Bound{0.0, 2.0, true, true},
+                 "u += damping * correction"),
+  };
+  return keys;
+}
+
+const KeyTable<FluidProbeParams>& fluid_probe_keys() {
+  using P = FluidProbeParams;
+  static const KeyTable<P> keys = {
+      string_key("name", &P::name, "column p_<name>", Need::required),
+      vec3_key("position", &P::position, Need::required, "a point inside the mesh [m]"),
+  };
+  return keys;
+}
+
+const KeyTable<FluidBoundaryParams>& fluid_boundary_keys() {
+  using B = FluidBoundaryParams;
+  using T = FluidBoundaryType;
+  using P = InflowProfile;
+  using Cond = std::function<bool(const B&)>;
+  // Why a key does not apply: the type, or for an inflow its profile.
+  auto why = [](const char* extra) {
+    return std::function<std::string(const B&)>([=](const B& b) {
+      if (b.type != T::inflow)
+        return "not used by a boundary of type '" + std::string(core::to_string(b.type)) + "'";
+      return "not used by an inflow profile '" + std::string(core::to_string(b.profile)) + "'" +
+             extra;
+    });
+  };
+  const Cond inflow = [](const B& b) { return b.type == T::inflow; };
+  const Cond profiled = [](const B& b) { return b.type == T::inflow && b.profile != P::constant; };
+  const Cond dfg = [](const B& b) { return b.type == T::inflow && b.profile == P::dfg; };
+  const Cond tube = [](const B& b) {
+    return b.type == T::inflow && b.profile == P::poiseuille_tube;
+  };
+  const Cond moving = [](const B& b) { return b.type == T::moving_wall || b.type == T::inflow; };
+  const Cond velocity = [](const B& b) {
+    return b.type == T::moving_wall || (b.type == T::inflow && b.profile == P::constant);
+  };
+  static const KeyTable<B> keys = {
+      string_key("part", &B::part, "a boundary part of the mesh", Need::required),
+      required_enum_key("type", &B::type, "the condition"),
+      only_if(documented_default(required_enum_key("profile", &B::profile, "inflow profile"),
+                                 "required for `inflow`"),
+              inflow, why("")),
+      only_if(documented_default(
+                  vec3_key("velocity", &B::velocity, Need::required, "wall or inflow velocity"),
+                  "required for `moving_wall` and `profile = \"constant\"`"),
+              velocity, why(" (give u_max)")),
+      only_if(documented_default(number_key("u_max", &B::u_max, Need::required, any_number(),
+                                            "peak velocity U_m [m/s]"),
+                                 "required for `dfg`, `poiseuille_tube`"),
+              profiled, why("")),
+      only_if(number_key("height", &B::height, Need::defaulted, positive(), "channel height H"),
+              dfg, why("")),
+      only_if(vec3_key("corner", &B::corner, Need::defaulted, "lower channel corner"), dfg,
+              why("")),
+      only_if(vec3_key("axis_point", &B::axis_point, Need::defaulted, "a point of the axis"), tube,
+              why("")),
+      only_if(vec3_key("axis_direction", &B::axis_direction, Need::defaulted, "flow direction"),
+              tube, why("")),
+      only_if(documented_default(
+                  number_key("radius", &B::radius, Need::required, positive(), "tube radius R [m]"),
+                  "required for `poiseuille_tube`"),
+              tube, why("")),
+      only_if(number_key("ramp_time", &B::ramp_time, Need::defaulted, non_negative(),
+                         "smooth start over this time [s]; 0 = none"),
+              moving, why("")),
+  };
+  return keys;
+}
+
+const KeyTable<FluidForceParams>& fluid_force_keys() {
+  using F = FluidForceParams;
+  static const KeyTable<F> keys = {
+      // The default is the part, read after it (read_force).
+      custom_key<F>(
+          "name", "the part name", "non-empty string", "column prefix",
+          [](TableReader& r, F& f) { f.name = r.string("name", ""); },
+          [](const F& f) { return toml_text::str(f.name); }),
+      string_key("part", &F::part, "the boundary part", Need::required),
+      optional_number_key("reference_velocity", &F::reference_velocity, positive(),
+                          "U of the coefficients [m/s]"),
+      optional_number_key("reference_area", &F::reference_area, positive(),
+                          "A of the coefficients [m^2]"),
+  };
+  return keys;
+}
+
 }  // namespace tumble::config
 
 namespace tumble::config::schema {
 
 namespace {
 
-using Conv = fem::ConvectionOptions;
-
-void read_time(TableReader r, FluidTimeParams& t) {
-  t.dt = r.number("dt", std::nullopt, positive());
-  t.scheme = r.enumeration<fluid::TimeScheme>("scheme", fluid::TimeScheme::fractional_step_theta);
-  r.declare({"cfl", "steady_tol"});  // optional without a default: known even when absent
-  if (r.has("cfl")) t.cfl = r.number("cfl", std::nullopt, positive());
-  if (r.has("steady_tol"))
-    t.steady_tol = r.number("steady_tol", std::nullopt, Bound{0.0, 1.0, true, true});
-  r.finish();
-}
-
-void read_stabilisation(TableReader r, FluidStabilisationParams& s) {
-  s.kind = r.enumeration<Conv::Stabilisation>("kind", Conv::Stabilisation::upwind);
-  const std::string not_kind =
-      "not used with kind = '" + std::string(core::to_string(s.kind)) + "'";
-  if (s.kind == Conv::Stabilisation::streamline_diffusion) {
-    s.delta_star = r.number("delta_star", 0.1, non_negative());
-    s.local_h = r.enumeration<Conv::LocalH>("local_h", Conv::LocalH::ray);
-    s.velocity_scale =
-        r.enumeration<Conv::VelocityScale>("velocity_scale", Conv::VelocityScale::domain_max);
-  } else {
-    r.reject({"delta_star", "local_h", "velocity_scale"},
-             not_kind + " (applies to 'streamline_diffusion')");
-  }
-  if (s.kind == Conv::Stabilisation::upwind) {
-    s.upwind_theta = r.number("upwind_theta", 1.0, any_number());
-    r.reject({"form"}, not_kind + " (applies to 'streamline_diffusion' and 'none')");
-  } else {
-    r.reject({"upwind_theta"}, not_kind + " (applies to 'upwind')");
-    s.form = r.enumeration<Conv::Form>("form", Conv::Form::advective);
-  }
-  r.finish();
-}
-
 void read_nonlinear(TableReader r, FluidNonlinearParams& n) {
-  n.rel_tol = r.number("rel_tol", 1e-5, Bound{0.0, 1.0, false, true});
-  n.abs_tol = r.number("abs_tol", 1e-12, non_negative());
+  read_keys(r, fluid_nonlinear_keys(), n);
   if (n.rel_tol == 0.0 && n.abs_tol == 0.0)
     r.fail(r.has("rel_tol") ? "rel_tol" : "abs_tol",
            "rel_tol and abs_tol are both 0: the fixed-point iteration could never converge");
-  n.max_iter = static_cast<int>(r.integer("max_iter", 10, 1, 10000));
-  n.min_iter = static_cast<int>(r.integer("min_iter", 1, 0, n.max_iter));
-  n.damping = r.number("damping", 1.0, Bound{0.0, 2.0, true, true});
+  if (n.min_iter > n.max_iter)  // the message of an integer out of its range
+    r.fail("min_iter", fmt::format("must be in [0, {}] (got {})", n.max_iter, n.min_iter));
   r.finish();
 }
-
-/// Keys of [[fluid.boundary]] beyond part and type, each with the types it applies to.
-const std::vector<std::string_view> kProfileKeys = {"u_max",      "height",         "corner",
-                                                    "axis_point", "axis_direction", "radius"};
 
 FluidBoundaryParams read_boundary(TableReader r) {
   FluidBoundaryParams b;
   b.line = r.line();
-  b.part = r.string("part", std::nullopt);
-  b.type = r.enumeration<FluidBoundaryType>("type", std::nullopt);
-  const std::string of_type =
-      "not used by a boundary of type '" + std::string(core::to_string(b.type)) + "'";
-  switch (b.type) {
-    case FluidBoundaryType::no_slip:
-    case FluidBoundaryType::outflow:
-      r.reject({"velocity", "profile", "ramp_time"}, of_type);
-      for (std::string_view k : kProfileKeys) r.reject({k}, of_type);
-      break;
-    case FluidBoundaryType::moving_wall:
-      r.reject({"profile"}, of_type);
-      for (std::string_view k : kProfileKeys) r.reject({k}, of_type);
-      b.velocity = r.vec3("velocity", std::nullopt);
-      b.ramp_time = r.number("ramp_time", 0.0, non_negative());
-      break;
-    case FluidBoundaryType::inflow: {
-      b.profile = r.enumeration<InflowProfile>("profile", std::nullopt);
-      const std::string of_profile =
-          "not used by an inflow profile '" + std::string(core::to_string(b.profile)) + "'";
-      if (b.profile == InflowProfile::constant) {
-        for (std::string_view k : kProfileKeys) r.reject({k}, of_profile);
-        b.velocity = r.vec3("velocity", std::nullopt);
-      } else {
-        r.reject({"velocity"}, of_profile + " (give u_max)");
-        b.u_max = r.number("u_max", std::nullopt, any_number());
-      }
-      if (b.profile == InflowProfile::dfg) {
-        r.reject({"axis_point", "axis_direction", "radius"}, of_profile);
-        b.height = r.number("height", 0.41, positive());
-        b.corner = r.vec3("corner", core::Vec3{0, 0, 0});
-      } else if (b.profile == InflowProfile::poiseuille_tube) {
-        r.reject({"height", "corner"}, of_profile);
-        b.radius = r.number("radius", std::nullopt, positive());
-        b.axis_point = r.vec3("axis_point", core::Vec3{0, 0, 0});
-        b.axis_direction = r.vec3("axis_direction", core::Vec3{0, 0, 1});
-        const core::Vec3& a = b.axis_direction;
-        if (!(a.x * a.x + a.y * a.y + a.z * a.z > 0))
-          r.fail("axis_direction", "must not be the zero vector");
-      }
-      b.ramp_time = r.number("ramp_time", 0.0, non_negative());
-      break;
-    }
-  }
+  read_keys(r, fluid_boundary_keys(), b);
+  const core::Vec3& a = b.axis_direction;
+  if (b.profile == InflowProfile::poiseuille_tube && !(a.x * a.x + a.y * a.y + a.z * a.z > 0))
+    r.fail("axis_direction", "must not be the zero vector");
   r.finish();
   return b;
 }
@@ -150,20 +213,15 @@ void check_column_name(TableReader& r, std::string_view key, const std::string& 
 FluidForceParams read_force(TableReader r) {
   FluidForceParams f;
   f.line = r.line();
-  f.part = r.string("part", std::nullopt);
-  f.name = r.string("name", f.part);
+  read_keys(r, fluid_force_keys(), f);
+  if (f.name.empty()) f.name = f.part;
   check_column_name(r, r.has("name") ? "name" : "part", f.name);
-  r.declare({"reference_velocity", "reference_area"});
-  const bool u = r.has("reference_velocity"), a = r.has("reference_area");
+  const bool u = f.reference_velocity.has_value(), a = f.reference_area.has_value();
   if (u != a)
     r.fail(u ? "reference_velocity" : "reference_area",
            std::string("the coefficients c = 2 F / (rho U^2 A) need both reference_velocity "
                        "and reference_area; ") +
                (u ? "reference_area" : "reference_velocity") + " is missing");
-  if (u) {
-    f.reference_velocity = r.number("reference_velocity", std::nullopt, positive());
-    f.reference_area = r.number("reference_area", std::nullopt, positive());
-  }
   r.finish();
   return f;
 }
@@ -171,9 +229,8 @@ FluidForceParams read_force(TableReader r) {
 FluidProbeParams read_probe(TableReader r) {
   FluidProbeParams p;
   p.line = r.line();
-  p.name = r.string("name", std::nullopt);
+  read_keys(r, fluid_probe_keys(), p);
   check_column_name(r, "name", p.name);
-  p.position = r.vec3("position", std::nullopt);
   r.finish();
   return p;
 }
@@ -210,8 +267,8 @@ FluidParams read_fluid(TableReader& r) {
   r.declare(
       {"time", "stabilisation", "nonlinear", "boundary", "momentum", "pressure", "force", "probe"});
   r.finish();
-  read_time(r.table("time"), f.time);
-  read_stabilisation(r.table("stabilisation"), f.stabilisation);
+  read_table(r.table("time"), fluid_time_keys(), f.time);
+  read_table(r.table("stabilisation"), fluid_stabilisation_keys(), f.stabilisation);
   read_nonlinear(r.table("nonlinear"), f.nonlinear);
 
   std::vector<TableReader> boundary = r.tables("boundary");

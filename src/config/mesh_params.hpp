@@ -43,7 +43,7 @@ struct TubeMeshParams {
   int n_square = 2;
   int n_radial = 2;
   int n_axial = 4;
-  double square_fraction = 0.5;
+  double square_fraction = 0.35;
 };
 
 /// kind = "dfg_channel": the DFG 3D benchmark channel (mesh/dfg_channel_generator.hpp, DfgSpec).

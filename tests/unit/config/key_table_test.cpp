@@ -2,11 +2,14 @@
 /// the reader and the effective configuration, so that a key added to a table is read (with
 /// its default from the struct, its bound and the reader's messages) and written back; the
 /// tables of [run], [output] and [coupling] give exactly the lines of the effective
-/// configuration, and every key is documented in docs/case-file.md with the table's default.
+/// configuration, a key of another kind is rejected with the table's reason and left out of
+/// the effective configuration, and every key of every table is documented in
+/// docs/case-file.md with the table's default.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -27,6 +30,7 @@ struct Toy {
   bool flag = true;
   std::string label = "toy";
   coupling::LoadMethod loads = coupling::LoadMethod::staircase;
+  std::optional<double> limit;
 };
 
 config::KeyTable<Toy> toy_keys() {
@@ -111,6 +115,38 @@ TEST(KeyTable, AKeyAddedToTheTableIsReadAndWritten) {
   EXPECT_EQ(config::write_keys(more, off).find("y ="), std::string::npos);
 }
 
+/// A key that applies only to some values of an earlier key (a kind) is rejected with the
+/// table's reason otherwise, and written only where it applies; an optional key without a
+/// default is written only when given.
+TEST(KeyTable, KeysOfOtherKindsAreRejectedAndNotWritten) {
+  config::KeyTable<Toy> keys = toy_keys();
+  keys.push_back(config::only_if(
+      config::optional_number_key("limit", &Toy::limit, config::positive(), "limit"),
+      [](const Toy& t) { return t.loads == coupling::LoadMethod::lebedev; },
+      [](const Toy& t) {
+        return "not used with loads = '" + std::string(core::to_string(t.loads)) + "'";
+      }));
+  EXPECT_EQ(keys.back().doc_default, "none");
+  const Toy t = read_toy("[toy]\nloads = \"lebedev\"\nlimit = 2\n", keys);
+  EXPECT_EQ(t.limit, 2.0);
+  EXPECT_NE(config::write_keys(keys, t).find("\nlimit = 2.0\n"), std::string::npos);
+  const Toy absent = read_toy("[toy]\nloads = \"lebedev\"\n", keys);
+  EXPECT_FALSE(absent.limit.has_value());
+  EXPECT_EQ(config::write_keys(keys, absent).find("limit"), std::string::npos);
+  try {
+    read_toy("[toy]\nlimit = 2\n", keys);
+    ADD_FAILURE() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(e.key(), "toy.limit");
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_NE(std::string(e.what()).find("not used with loads = 'staircase'"), std::string::npos)
+        << e.what();
+  }
+  Toy staircase;
+  staircase.limit = 1.0;  // built in code: still not written where it does not apply
+  EXPECT_EQ(config::write_keys(keys, staircase).find("limit"), std::string::npos);
+}
+
 /// The lines of `section` ("[run]") of an effective configuration.
 std::string section_of(const std::string& text, const std::string& section) {
   const std::size_t at = text.find("\n" + section + "\n");
@@ -143,8 +179,10 @@ void expect_documented(const config::KeyTable<S>& keys, const std::string& headi
     const std::size_t def_begin = unit ? part.find(" | ", r + row.size()) + 3 : r + row.size();
     const std::size_t def_end = part.find(" | ", def_begin);
     const std::string def = part.substr(def_begin, def_end - def_begin);
-    EXPECT_EQ(def, k.default_text.empty() ? "required" : "`" + k.default_text + "`")
-        << heading << ": key " << k.name;
+    const std::string want = !k.doc_default.empty()   ? k.doc_default
+                             : k.default_text.empty() ? "required"
+                                                      : "`" + k.default_text + "`";
+    EXPECT_EQ(def, want) << heading << ": key " << k.name;
   }
 }
 
@@ -170,6 +208,22 @@ TEST(KeyTables, DriveTheEffectiveConfigurationAndAreDocumented) {
   expect_documented(config::integrator_keys(), "## [dem.integrator]", false);
   expect_documented(config::neighbour_keys(), "## [dem.neighbours]");
   expect_documented(config::material_keys(), "## [[dem.materials]]");
+  expect_documented(config::adhesion_keys(), "## [[dem.adhesion]]");
+  expect_documented(config::wall_keys(), "## [[dem.walls]]");
+  expect_documented(config::particle_file_keys(), "## [dem.particles]", false);
+  expect_documented(config::fill_keys(), "## [[dem.fill]]");
+  expect_documented(config::track_keys(), "## [dem.track]", false);
+  expect_documented(config::mesh_keys(), "### Keys of every kind");
+  expect_documented(config::box_mesh_keys(), "### kind = \"box\"");
+  expect_documented(config::tube_mesh_keys(), "### kind = \"tube\"");
+  expect_documented(config::dfg_mesh_keys(), "### kind = \"dfg_channel\"");
+  expect_documented(config::gmsh_mesh_keys(), "### kind = \"gmsh\"", false);
+  expect_documented(config::fluid_time_keys(), "### [fluid.time]");
+  expect_documented(config::fluid_stabilisation_keys(), "### [fluid.stabilisation]");
+  expect_documented(config::fluid_nonlinear_keys(), "### [fluid.nonlinear]");
+  expect_documented(config::fluid_boundary_keys(), "### [[fluid.boundary]]");
+  expect_documented(config::fluid_force_keys(), "### [[fluid.force]]");
+  expect_documented(config::fluid_probe_keys(), "### [[fluid.probe]]");
 }
 
 /// The [dem] tables give exactly their sections of the effective configuration too.
@@ -187,6 +241,17 @@ TEST(KeyTables, DriveTheDemAndFluidSections) {
   EXPECT_EQ(section_of(text, "[[dem.materials]]"),
             config::write_keys(config::material_keys(), p.dem.materials.at(0)));
   EXPECT_EQ(section_of(text, "[fluid]"), config::write_keys(config::fluid_keys(), *p.fluid));
+  EXPECT_EQ(section_of(text, "[fluid.time]"),
+            config::write_keys(config::fluid_time_keys(), p.fluid->time));
+  EXPECT_EQ(section_of(text, "[fluid.stabilisation]"),
+            config::write_keys(config::fluid_stabilisation_keys(), p.fluid->stabilisation));
+  EXPECT_EQ(section_of(text, "[fluid.nonlinear]"),
+            config::write_keys(config::fluid_nonlinear_keys(), p.fluid->nonlinear));
+  EXPECT_EQ(section_of(text, "[[dem.walls]]"),
+            config::write_keys(config::wall_keys(), p.dem.walls.at(0)));
+  EXPECT_EQ(section_of(text, "[mesh]"),
+            config::write_keys(config::mesh_keys(), *p.mesh) +
+                config::write_keys(config::box_mesh_keys(), p.mesh->box));
 }
 
 }  // namespace
