@@ -105,7 +105,8 @@ coupling::CouplingSettings coupling_settings(const config::CouplingParams& c) {
 }
 
 CoupledStepper::CoupledStepper(const config::CaseParams& params) : Stepper(params), fluid_(params) {
-  dem_ = std::make_unique<dem::DemSystem>(params.dem, dem::make_initial_particles(params));
+  dem_ =
+      std::make_unique<dem::DemSystem>(params.dem, dem::make_initial_particles(params.dem, params));
   bounding_box(fluid_.hierarchy.finest(), mesh_lo_, mesh_hi_);
   check_particles_in_mesh(params, dem_->particles(), mesh_lo_, mesh_hi_);
   fluid_.make_solver();  // after the particle checks: the expensive part of the set-up
@@ -135,16 +136,6 @@ StepOutcome CoupledStepper::advance(double h, double t_end) {
                                          "dem.domain_min .. dem.domain_max");
   }
   return out;
-}
-
-RunState CoupledStepper::state() const {
-  RunState s;
-  s.dem = dem_.get();
-  s.fluid = fluid_.ns.get();
-  s.coupling = coupled_.get();
-  s.fluid_case = &fluid_.fluid_case;
-  s.probes = fluid_.probes.get();
-  return s;
 }
 
 void CoupledStepper::announce(const std::string& out_dir) const {

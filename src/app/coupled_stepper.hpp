@@ -34,7 +34,6 @@ class CoupledStepper final : public Stepper {
   double dt() const override { return params_.fluid->time.dt; }
   /// One CoupledSystem::step; the fluid's checks plus particles leaving the domain or mesh.
   StepOutcome advance(double h, double t_end) override;
-  RunState state() const override;
   /// Particles, walls, fluid mesh and material, both steps, the load method; the solver trees.
   void announce(const std::string& out_dir) const override;
   /// Fluid iterations and divergence, the largest particle speed and the contacts.
@@ -45,7 +44,7 @@ class CoupledStepper final : public Stepper {
   void add_timings(core::PhaseTimers& timers) const override;
 
  private:
-  Parts parts() override { return {dem_.get(), fluid_.ns.get(), coupled_.get()}; }
+  Parts parts() const override { return {dem_.get(), &fluid_, coupled_.get()}; }
 
   FluidModel fluid_;
   std::unique_ptr<dem::DemSystem> dem_;

@@ -3,6 +3,8 @@
 /// loop step, checked for a non-finite state and for a particle leaving dem.domain_min/max.
 #pragma once
 
+#include <memory>
+
 #include "app/stepper.hpp"
 #include "config/case_params.hpp"
 #include "dem/dem_system.hpp"
@@ -15,10 +17,9 @@ class DemStepper final : public Stepper {
 
   const char* kind() const override { return "dem"; }
   /// dem.dt: every step is one DEM step.
-  double dt() const override { return system_.dt(); }
+  double dt() const override { return system_->dt(); }
   /// One DEM step; diverged on a non-finite particle state, left_domain outside dem.domain.
   StepOutcome advance(double h, double t_end) override;
-  RunState state() const override;
   /// Particles, wall surfaces, dt, t_end and threads.
   void announce(const std::string& out_dir) const override;
   /// Contacts, largest overlap / d and list rebuilds.
@@ -29,9 +30,9 @@ class DemStepper final : public Stepper {
   void add_timings(core::PhaseTimers& timers) const override;
 
  private:
-  Parts parts() override { return {&system_, nullptr, nullptr}; }
+  Parts parts() const override { return {system_.get(), nullptr, nullptr}; }
 
-  dem::DemSystem system_;
+  std::unique_ptr<dem::DemSystem> system_;
 };
 
 }  // namespace tumble::app

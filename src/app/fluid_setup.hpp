@@ -60,9 +60,9 @@ fluid::PressureProbes locate_probes(const config::CaseParams& params, const Flui
 std::string describe_solver_config(const solvers::SolverConfig& c, int levels, int indent = 0,
                                    bool mean_filter = false);
 
-/// The fluid part of `tumble check`: material (rho, mu, nu), time scheme and step,
-/// stabilisation, nonlinear control, the condition of every boundary part (ids), forces,
-/// probes (with the element found), and both configured solver trees.
+/// The fluid part of `tumble check` beyond the settings (config::settings_summary): nu and the
+/// equations, the condition of every boundary part of the mesh (ids, unlisted parts too),
+/// forces, probes (with the element found), and both configured solver trees.
 std::string fluid_report(const config::CaseParams& params, const FluidCase& c,
                          const mesh::MeshHierarchy& h, const std::string& indent = "  ");
 

@@ -75,14 +75,6 @@ StepOutcome FluidStepper::advance(double h, double t_end) {
   return out;
 }
 
-RunState FluidStepper::state() const {
-  RunState s;
-  s.fluid = fluid_.ns.get();
-  s.fluid_case = &fluid_.fluid_case;
-  s.probes = fluid_.probes.get();
-  return s;
-}
-
 void FluidStepper::announce(const std::string& out_dir) const {
   const config::FluidParams& fp = *params_.fluid;
   const mesh::MeshLevel& finest = fluid_.hierarchy.finest();

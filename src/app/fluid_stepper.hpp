@@ -63,7 +63,6 @@ class FluidStepper final : public Stepper {
   double next_step_size() const override;
   /// One macro step; diverged, not_converged and steady (fluid.time.steady_tol) as checked.
   StepOutcome advance(double h, double t_end) override;
-  RunState state() const override;
   /// Levels, finest mesh, material, time scheme and step; the solver trees.
   void announce(const std::string& out_dir) const override;
   /// Step size, nonlinear / multigrid / pressure iterations and the divergence.
@@ -74,7 +73,7 @@ class FluidStepper final : public Stepper {
   void add_timings(core::PhaseTimers& timers) const override;
 
  private:
-  Parts parts() override { return {nullptr, fluid_.ns.get(), nullptr}; }
+  Parts parts() const override { return {nullptr, &fluid_, nullptr}; }
 
   FluidModel fluid_;
   SolverEffort effort_;

@@ -32,7 +32,7 @@
 #include "app/mesh_setup.hpp"
 #include "app/simulation.hpp"
 #include "config/case_schema.hpp"
-#include "config/enum_names.hpp"
+#include "core/enum_names.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "dem/particle_init.hpp"
@@ -60,27 +60,10 @@ long long step_count(const config::CaseParams& p) {
   return static_cast<long long>(std::ceil(p.run.t_end / p.dem.dt - 0.5));
 }
 
-std::string wall_geometry(const config::WallParams& w) {
-  auto v = [](const core::Vec3& x) { return fmt::format("({:g}, {:g}, {:g})", x.x, x.y, x.z); };
-  switch (w.kind) {
-    case config::WallKind::plane:
-      return "point " + v(w.point) + ", normal " + v(w.normal);
-    case config::WallKind::box:
-      return v(w.box_min) + " .. " + v(w.box_max);
-    case config::WallKind::cylinder:
-      return fmt::format("radius {:g}, axis {} through {}, particles {}", w.radius, v(w.axis),
-                         v(w.point), w.inside ? "inside" : "outside");
-    case config::WallKind::revolution:
-      return fmt::format("{} profile points, axis {} through {}, particles {}", w.profile.size(),
-                         v(w.axis), v(w.point), w.inside ? "inside" : "outside");
-  }
-  return "";
-}
-
-/// The DEM part of `tumble check`: initial particles, materials, walls, contact laws, steps.
+/// The DEM part of `tumble check` beyond the settings: the initial particles and the steps.
 std::string dem_summary(const config::CaseParams& p) {
-  const dem::ParticleSet particles = dem::make_initial_particles(p);
-  const config::DemParams& d = p.dem;
+  const dem::ParticleSet particles = dem::make_initial_particles(p.dem, p);
+  const dem::DemParams& d = p.dem;
   double r_min = particles.size() ? particles.radius[0] : 0.0, r_max = 0.0, mass = 0.0;
   for (std::size_t i = 0; i < particles.size(); ++i) {
     r_min = std::min(r_min, particles.radius[i]);
@@ -89,42 +72,22 @@ std::string dem_summary(const config::CaseParams& p) {
   }
   std::string out = fmt::format("  particles: {} (radius {:g} .. {:g} m, total mass {:g} kg)\n",
                                 particles.size(), r_min, r_max, mass);
-  out += fmt::format("  materials: {}\n", d.materials.size());
-  for (const auto& m : d.materials)
-    out += fmt::format(
-        "    {}: E = {:g} Pa, nu = {:g}, rho = {:g} kg/m^3, mu_s = {:g}, "
-        "mu_d = {:g}\n",
-        m.name, m.youngs_modulus, m.poisson_ratio, m.density, m.friction_static,
-        m.friction_dynamic);
-  out += fmt::format("  walls: {}\n", d.walls.size());
-  for (const auto& w : d.walls)
-    out += fmt::format("    {} ({}, material {}): {}\n", w.name, config::to_string(w.kind),
-                       w.material, wall_geometry(w));
-  out += fmt::format("  contact: normal {}, damping {}, tangential {}, rolling {}\n",
-                     config::to_string(d.contact.normal), config::to_string(d.contact.damping),
-                     config::to_string(d.contact.tangential), config::to_string(d.contact.rolling));
-  out += fmt::format("  time: dt = {:g} s, t_end = {:g} s, {} steps ({})\n", d.dt, p.run.t_end,
-                     step_count(p), config::to_string(d.integrator.kind));
+  out += fmt::format("  DEM time: {} steps of {:g} s to t_end = {:g} s\n", step_count(p), d.dt,
+                     p.run.t_end);
   return out;
 }
 
-/// The coupling part of `tumble check`.
+/// The coupling part of `tumble check` beyond the settings: the load method and the
+/// sub-cycling.
 std::string coupling_summary(const config::CaseParams& p) {
   const config::CouplingParams& c = p.coupling;
   const config::FluidParams& f = *p.fluid;
-  const bool lebedev = c.loads == coupling::LoadMethod::lebedev;
   std::string out = fmt::format(
-      "  coupling: loads {} ({}), blends (P27) {} (P28) {}, element bins {}, drag {}\n",
-      config::to_string(c.loads),
-      lebedev ? std::string("AP1, Lebedev 302 points on a sphere just outside the flagged elements")
-              : fmt::format("AP2, staircase of element faces, {} traction",
-                            config::to_string(c.staircase_traction)),
-      c.blend_inside ? "on" : "off",
-      !c.blend_outside                                              ? "off"
-      : c.outside_rule == coupling::OutsideRule::line_interpolation ? "line interpolation"
-                                                                    : "on",
-      c.bin_edge > 0 ? fmt::format("{:g} m", c.bin_edge) : std::string("automatic"),
-      c.semi_implicit_drag ? "semi-implicit" : "explicit");
+      "  coupling: loads {} ({})\n", core::to_string(c.loads),
+      c.loads == coupling::LoadMethod::lebedev
+          ? std::string("AP1, Lebedev 302 points on a sphere just outside the flagged elements")
+          : fmt::format("AP2, staircase of element faces, {} traction",
+                        core::to_string(c.staircase_traction)));
   out += fmt::format(
       "  time: fluid dt = {:g} s = {} DEM steps of {:g} s; buoyancy with "
       "rho_f = {:g} kg/m^3\n",
@@ -137,6 +100,8 @@ std::string coupling_summary(const config::CaseParams& p) {
 int check_case(const std::string& path) {
   const config::CaseParams p = config::load_case(path);
   std::string out = fmt::format("{}: case '{}' is valid\n", path, p.run.name);
+  out += "  settings (keys not at their default; case.effective.toml of a run lists every key):\n";
+  out += config::settings_summary(p);
   if (p.has_dem)
     out += dem_summary(p) + app::check_dem_step(p).report;
   else if (p.fluid)

@@ -9,7 +9,7 @@
 #include <set>
 #include <utility>
 
-#include "config/enum_names.hpp"
+#include "core/enum_names.hpp"
 #include "core/error.hpp"
 #include "mesh/box_generator.hpp"
 #include "mesh/dfg_channel_generator.hpp"
@@ -60,15 +60,8 @@ mesh::GeneratedMesh generate(const config::CaseParams& p, const config::MeshPara
       spec.square_fraction = m.tube.square_fraction;
       return mesh::make_tube(spec);
     }
-    case config::MeshKind::dfg_channel: {
-      mesh::DfgSpec spec;
-      spec.n_ring = m.dfg.n_ring;
-      spec.n_radial = m.dfg.n_radial;
-      spec.n_upstream = m.dfg.n_upstream;
-      spec.n_downstream = m.dfg.n_downstream;
-      spec.n_z = m.dfg.n_z;
-      return mesh::make_dfg_channel(spec);
-    }
+    case config::MeshKind::dfg_channel:
+      return mesh::make_dfg_channel(m.dfg);
     case config::MeshKind::gmsh:
       return read_gmsh_file(p, m.gmsh.file);
   }
@@ -158,7 +151,7 @@ std::string mesh_report(const config::MeshParams& params, const mesh::MeshHierar
   for (const mesh::BoundaryPart& b : coarse.boundary_parts) parts.push_back(b.name);
   std::string out = fmt::format(
       "{}mesh: {}{}, {} refinement{}, {} level{}; boundary parts {}\n", indent,
-      config::to_string(params.kind),
+      core::to_string(params.kind),
       params.kind == config::MeshKind::gmsh ? " (" + params.gmsh.file + ")" : std::string(),
       params.refinements, params.refinements == 1 ? "" : "s", h.num_levels(),
       h.num_levels() == 1 ? "" : "s", name_list(parts));

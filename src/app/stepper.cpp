@@ -1,5 +1,5 @@
-/// Stepper::save and Stepper::restore (stepper.hpp): the checkpoint parts of the DEM, the
-/// fluid and the coupling, written once for every kind of run.
+/// Stepper::state, save and restore (stepper.hpp): the RunState and the checkpoint parts of the
+/// DEM, the fluid and the coupling, written once for every kind of run.
 #include "app/stepper.hpp"
 
 #include <fmt/format.h>
@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "app/fluid_state_io.hpp"
+#include "app/fluid_stepper.hpp"
 #include "config/case_params.hpp"
 #include "core/error.hpp"
 #include "coupling/coupled_step.hpp"
@@ -14,6 +15,19 @@
 #include "fluid/navier_stokes.hpp"
 
 namespace tumble::app {
+
+RunState Stepper::state() const {
+  const Parts p = parts();
+  RunState s;
+  s.dem = p.dem;
+  s.coupling = p.coupling;
+  if (p.fluid) {
+    s.fluid = p.fluid->ns.get();
+    s.fluid_case = &p.fluid->fluid_case;
+    s.probes = p.fluid->probes.get();
+  }
+  return s;
+}
 
 void Stepper::save(io::Checkpoint& c) const {
   const RunState s = state();
@@ -36,7 +50,7 @@ void Stepper::restore(const io::Checkpoint& c, const std::string& file) {
       throw core::InputError(
           file, 0, "",
           fmt::format("checkpoint does not fit the case '{}': {}", params_.source_file, why));
-  if (p.fluid) restore_fluid(*p.fluid, c, file, params_);
+  if (p.fluid) restore_fluid(*p.fluid->ns, c, file, params_);
   try {
     if (p.dem) p.dem->restore_state(*c.dem);
     if (p.coupling) {

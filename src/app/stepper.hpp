@@ -34,6 +34,7 @@ struct CaseParams;
 namespace tumble::app {
 
 struct FluidCase;
+struct FluidModel;
 
 /// What the outputs read: the parts of the state a run has (null where it has none).
 struct RunState {
@@ -73,7 +74,8 @@ class Stepper {
   /// One step of size h ending at the clock's time t_end (every part stamped with t_end).
   virtual StepOutcome advance(double h, double t_end) = 0;
 
-  virtual RunState state() const = 0;
+  /// The RunState of the stepper's parts (written once for all steppers).
+  RunState state() const;
   /// The state into `c`: the /dem, /fluid with /time_stepping and /coupling parts of the parts
   /// the stepper has (state()); the loop fills the rest. Written once for all steppers.
   void save(io::Checkpoint& c) const;
@@ -94,13 +96,15 @@ class Stepper {
  protected:
   explicit Stepper(const config::CaseParams& params) : params_(params) {}
 
-  /// The parts of the state a stepper advances, mutable (null where it has none).
+  /// The parts of the state a stepper advances (null where it has none): the DEM system, the
+  /// fluid (mesh hierarchy, fluid case, probes and the Navier-Stokes solver, which restore()
+  /// changes through its pointer) and the coupled system.
   struct Parts {
     dem::DemSystem* dem = nullptr;
-    fluid::NavierStokes* fluid = nullptr;
+    const FluidModel* fluid = nullptr;
     coupling::CoupledSystem* coupling = nullptr;
   };
-  virtual Parts parts() = 0;
+  virtual Parts parts() const = 0;
 
   const config::CaseParams& params_;
 };

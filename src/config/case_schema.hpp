@@ -25,4 +25,10 @@ CaseParams parse_case(std::string_view text, const std::string& source_file);
 /// absolute.
 std::string effective_config_toml(const CaseParams& params);
 
+/// The settings part of `tumble check`, from the same key tables and in the same order as the
+/// effective configuration: one line per table, "    [section] key = value, ..." with the
+/// keys that are not at their default (required keys always), "defaults" when all are.
+/// Lines are wrapped at 100 columns. The solver tables are left out (check prints the trees).
+std::string settings_summary(const CaseParams& params);
+
 }  // namespace tumble::config

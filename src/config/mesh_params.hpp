@@ -2,29 +2,26 @@
 /// which coarse mesh to build (a box, the O-grid tube of a surface of revolution r(z), the
 /// DFG 3D channel with a cylinder, or a Gmsh file; issue 3, DESIGN.md section 2), how often to
 /// refine it uniformly (MeshHierarchy levels 0..refinements) and the boundary part names the
-/// mesh must have. Plain data: the mesh module is not included here (config sits below mesh);
-/// src/app/mesh_setup.cpp turns it into mesh::GeneratedMesh and mesh::MeshHierarchy.
+/// mesh must have. The DFG channel is read straight into the generator's mesh::DfgSpec (config
+/// sits above mesh); src/app/mesh_setup.cpp turns the rest into mesh::GeneratedMesh and
+/// mesh::MeshHierarchy.
 #pragma once
 
 #include <array>
 #include <string>
 #include <vector>
 
-#include "config/enum_names.hpp"
+#include "core/enum_names.hpp"
 #include "core/vec3.hpp"
+#include "mesh/dfg_channel_generator.hpp"
 
 namespace tumble::config {
 
 enum class MeshKind { box, tube, dfg_channel, gmsh };
 
-template <>
-struct EnumNames<MeshKind> {
-  static constexpr std::array<EnumEntry<MeshKind>, 4> entries{
-      {{"box", MeshKind::box},
-       {"tube", MeshKind::tube},
-       {"dfg_channel", MeshKind::dfg_channel},
-       {"gmsh", MeshKind::gmsh}}};
-};
+constexpr auto enum_names(MeshKind) {
+  return core::in_order<MeshKind>({"box", "tube", "dfg_channel", "gmsh"});
+}
 
 /// kind = "box": the axis-aligned box [lower, upper] in cells[0] x cells[1] x cells[2] equal
 /// hexahedra (mesh/box_generator.hpp).
@@ -48,17 +45,11 @@ struct TubeMeshParams {
   int n_square = 2;
   int n_radial = 2;
   int n_axial = 4;
-  double square_fraction = 0.5;
+  double square_fraction = 0.35;
 };
 
-/// kind = "dfg_channel": the DFG 3D benchmark channel (mesh/dfg_channel_generator.hpp, DfgSpec).
-struct DfgMeshParams {
-  int n_ring = 4;
-  int n_radial = 3;
-  int n_upstream = 3;
-  int n_downstream = 12;
-  int n_z = 4;
-};
+/// kind = "dfg_channel": the DFG 3D benchmark channel, the generator's own settings.
+using DfgMeshParams = mesh::DfgSpec;
 
 /// kind = "gmsh": a hexahedral mesh from a Gmsh MSH 2.2/4.1 file (mesh/gmsh_reader.hpp).
 struct GmshMeshParams {

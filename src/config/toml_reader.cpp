@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "core/error.hpp"
 
@@ -16,28 +17,19 @@ namespace {
 int line_of_node(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
 
 std::string type_name(const toml::node& n) {
-  switch (n.type()) {
-    case toml::node_type::table:
-      return "a table";
-    case toml::node_type::array:
-      return "an array";
-    case toml::node_type::string:
-      return "a string";
-    case toml::node_type::integer:
-      return "an integer";
-    case toml::node_type::floating_point:
-      return "a float";
-    case toml::node_type::boolean:
-      return "a boolean";
-    case toml::node_type::date:
-      return "a date";
-    case toml::node_type::time:
-      return "a time";
-    case toml::node_type::date_time:
-      return "a date-time";
-    default:
-      return "nothing";
-  }
+  using T = toml::node_type;
+  static constexpr std::pair<T, const char*> kNames[] = {{T::table, "a table"},
+                                                         {T::array, "an array"},
+                                                         {T::string, "a string"},
+                                                         {T::integer, "an integer"},
+                                                         {T::floating_point, "a float"},
+                                                         {T::boolean, "a boolean"},
+                                                         {T::date, "a date"},
+                                                         {T::time, "a time"},
+                                                         {T::date_time, "a date-time"}};
+  for (const auto& [type, name] : kNames)
+    if (n.type() == type) return name;
+  return "nothing";
 }
 
 std::string number_text(double v) { return fmt::format("{}", v); }
@@ -130,6 +122,12 @@ const toml::node* TableReader::find(std::string_view key) {
   return n;
 }
 
+const toml::node* TableReader::given(std::string_view key, bool has_default) {
+  const toml::node* n = find(key);
+  if (!n && !has_default) missing(key);
+  return n;
+}
+
 void TableReader::missing(std::string_view key) const {
   std::string what = "missing required key";
   if (!table_) {
@@ -162,11 +160,8 @@ double TableReader::to_number(const toml::node& n, const std::string& kp) const 
 }
 
 double TableReader::number(std::string_view key, std::optional<double> def, Bound bound) {
-  const toml::node* n = find(key);
-  if (!n) {
-    if (!def) missing(key);
-    return *def;
-  }
+  const toml::node* n = given(key, def.has_value());
+  if (!n) return *def;
   const double v = to_number(*n, key_path(key));
   if (!bound.contains(v))
     fail(key, fmt::format("must be {} (got {})", bound.describe(), number_text(v)));
@@ -175,11 +170,8 @@ double TableReader::number(std::string_view key, std::optional<double> def, Boun
 
 std::int64_t TableReader::integer(std::string_view key, std::optional<std::int64_t> def,
                                   std::int64_t lo, std::int64_t hi) {
-  const toml::node* n = find(key);
-  if (!n) {
-    if (!def) missing(key);
-    return *def;
-  }
+  const toml::node* n = given(key, def.has_value());
+  if (!n) return *def;
   const auto* i = n->as_integer();
   if (!i) fail(key, "expected an integer, got " + type_name(*n));
   const std::int64_t v = i->get();
@@ -188,11 +180,8 @@ std::int64_t TableReader::integer(std::string_view key, std::optional<std::int64
 }
 
 bool TableReader::boolean(std::string_view key, std::optional<bool> def) {
-  const toml::node* n = find(key);
-  if (!n) {
-    if (!def) missing(key);
-    return *def;
-  }
+  const toml::node* n = given(key, def.has_value());
+  if (!n) return *def;
   const auto* b = n->as_boolean();
   if (!b) fail(key, "expected a boolean (true or false), got " + type_name(*n));
   return b->get();
@@ -200,11 +189,8 @@ bool TableReader::boolean(std::string_view key, std::optional<bool> def) {
 
 std::string TableReader::string(std::string_view key, std::optional<std::string> def,
                                 bool allow_empty) {
-  const toml::node* n = find(key);
-  if (!n) {
-    if (!def) missing(key);
-    return *def;
-  }
+  const toml::node* n = given(key, def.has_value());
+  if (!n) return *def;
   const auto* s = n->as_string();
   if (!s) fail(key, "expected a string, got " + type_name(*n));
   if (!allow_empty && s->get().empty()) fail(key, "must not be empty");
@@ -212,11 +198,8 @@ std::string TableReader::string(std::string_view key, std::optional<std::string>
 }
 
 core::Vec3 TableReader::vec3(std::string_view key, std::optional<core::Vec3> def) {
-  const toml::node* n = find(key);
-  if (!n) {
-    if (!def) missing(key);
-    return *def;
-  }
+  const toml::node* n = given(key, def.has_value());
+  if (!n) return *def;
   const auto* a = n->as_array();
   if (!a || a->size() != 3)
     fail(key, "expected an array of 3 numbers [x, y, z], got " +
@@ -247,11 +230,8 @@ std::vector<std::string> TableReader::strings(std::string_view key,
 
 std::vector<std::int64_t> TableReader::integers(std::string_view key,
                                                 std::optional<std::vector<std::int64_t>> def) {
-  const toml::node* n = find(key);
-  if (!n) {
-    if (!def) missing(key);
-    return *def;
-  }
+  const toml::node* n = given(key, def.has_value());
+  if (!n) return *def;
   const auto* a = n->as_array();
   if (!a) fail(key, "expected an array of integers, got " + type_name(*n));
   std::vector<std::int64_t> out;

@@ -104,7 +104,7 @@ double WallSurface::distance(const Vec3& x, Vec3& n) const {
   return 0.0;
 }
 
-std::vector<WallSurface> make_wall_surfaces(const config::DemParams& params) {
+std::vector<WallSurface> make_wall_surfaces(const DemParams& params) {
   std::vector<WallSurface> out;
   auto material_index = [&](const std::string& name, const std::string& wall) {
     for (std::size_t m = 0; m < params.materials.size(); ++m)
@@ -112,7 +112,7 @@ std::vector<WallSurface> make_wall_surfaces(const config::DemParams& params) {
     throw core::Error("wall '" + wall + "': unknown material '" + name + "'");
   };
   for (std::size_t wi = 0; wi < params.walls.size(); ++wi) {
-    const config::WallParams& w = params.walls[wi];
+    const WallParams& w = params.walls[wi];
     WallSurface base;
     base.name = w.name;
     base.wall_index = static_cast<int>(wi);
@@ -120,13 +120,13 @@ std::vector<WallSurface> make_wall_surfaces(const config::DemParams& params) {
     base.work_of_adhesion = w.work_of_adhesion;
     base.velocity = w.velocity;
     switch (w.kind) {
-      case config::WallKind::plane:
+      case WallKind::plane:
         base.kind = SurfaceKind::plane;
         base.point = w.point;
         base.direction = unit(w.normal, "normal", w.name);
         out.push_back(base);
         break;
-      case config::WallKind::box: {
+      case WallKind::box: {
         static const char* names[3][2] = {{"-x", "+x"}, {"-y", "+y"}, {"-z", "+z"}};
         for (int axis = 0; axis < 3; ++axis)
           for (int side = 0; side < 2; ++side) {
@@ -141,22 +141,20 @@ std::vector<WallSurface> make_wall_surfaces(const config::DemParams& params) {
           }
         break;
       }
-      case config::WallKind::cylinder:
-        base.kind = SurfaceKind::cylinder;
-        base.point = w.point;
-        base.direction = unit(w.axis, "axis", w.name);
-        base.radius = w.radius;
-        base.inside = w.inside;
-        out.push_back(base);
-        break;
-      case config::WallKind::revolution:
-        base.kind = SurfaceKind::revolution;
+      case WallKind::cylinder:
+      case WallKind::revolution:  // both: an axis through `point`, particles inside or outside
         base.point = w.point;
         base.direction = unit(w.axis, "axis", w.name);
         base.inside = w.inside;
-        base.profile = w.profile;
-        if (base.profile.size() < 2)
-          throw core::Error("wall '" + w.name + "': profile needs at least two points");
+        if (w.kind == WallKind::cylinder) {
+          base.kind = SurfaceKind::cylinder;
+          base.radius = w.radius;
+        } else {
+          base.kind = SurfaceKind::revolution;
+          base.profile = w.profile;
+          if (base.profile.size() < 2)
+            throw core::Error("wall '" + w.name + "': profile needs at least two points");
+        }
         out.push_back(base);
         break;
     }

@@ -75,7 +75,6 @@ inline constexpr int kConvectionGauss = 4;
 // fem/convection_options.hpp.
 
 /// "none", "streamline_diffusion" or "upwind" (the case file's [fluid.stabilisation] kind).
-const char* to_string(ConvectionOptions::Stabilisation s);
 
 /// K(u) (with the stabilisation of opt) into k (pattern s.face_face, reused if k has it).
 /// u[c] has size num_faces. core::Error on wrong sizes or negative delta*/viscosity.

@@ -1,12 +1,13 @@
 /// ConvectionOptions: the settings of the convection operator K(u) and of its stabilisation
 /// (fem/convection.hpp, whose header comment gives the formulas). Its enums are the options a
 /// case file chooses in [fluid.stabilisation] (docs/case-file.md section "Fluid"): defined here
-/// once, read straight into by config/ (config/fluid_params.hpp names their case-file
-/// spellings). Standard headers and the mesh index type only, so that config can include it.
+/// once with their case-file spellings (below), read straight into by config/. Standard headers,
+/// core/enum_names.hpp and the mesh index type only, so that config can include it.
 #pragma once
 
 #include <vector>
 
+#include "core/enum_names.hpp"
 #include "mesh/mesh_types.hpp"
 
 namespace tumble::fem {
@@ -35,5 +36,27 @@ struct ConvectionOptions {
   /// the flux term of the skew-symmetric form: the natural (do-nothing outflow) parts.
   std::vector<mesh::Index> flux_parts;
 };
+
+/// The case-file spellings of the [fluid.stabilisation] kind, local_h, velocity_scale and
+/// form (core/enum_names.hpp). The case file offers the advective and the skew-symmetric form;
+/// the divergence-corrected one has no spelling (fem/convection.hpp, for tests).
+constexpr core::EnumNames<ConvectionOptions::Stabilisation> enum_names(
+    ConvectionOptions::Stabilisation) {
+  return {{"streamline_diffusion", ConvectionOptions::Stabilisation::streamline_diffusion},
+          {"upwind", ConvectionOptions::Stabilisation::upwind},
+          {"none", ConvectionOptions::Stabilisation::none}};
+}
+constexpr auto enum_names(ConvectionOptions::LocalH) {
+  return core::in_order<ConvectionOptions::LocalH>({"ray", "volume"});
+}
+constexpr auto enum_names(ConvectionOptions::Form) {
+  return core::in_order<ConvectionOptions::Form>({"advective", "skew_symmetric"});
+}
+constexpr auto enum_names(ConvectionOptions::VelocityScale) {
+  return core::in_order<ConvectionOptions::VelocityScale>({"domain_max", "element"});
+}
+inline const char* to_string(ConvectionOptions::Stabilisation s) {
+  return core::to_string(s).data();
+}
 
 }  // namespace tumble::fem

@@ -9,43 +9,43 @@ namespace tumble::fem {
 
 namespace {
 using Local = std::array<std::array<double, 6>, 6>;
-}
 
-void assemble_mass(const LevelStructure& s, CsrMatrix& m) {
+/// A symmetric face-face matrix: add_point(cache, q, a) adds quadrature point q's part to the
+/// upper triangle (j >= i) of the element matrix a, which is then mirrored and added.
+template <class AddPoint>
+void assemble_symmetric(const LevelStructure& s, int gauss, bool gradients, CsrMatrix& m,
+                        AddPoint add_point) {
   reset_matrix(m, s.face_face);
-  assemble_elements(s, kMassGauss, false, [&](ElementScratch& st, Index e) {
+  assemble_elements(s, gauss, gradients, [&](ElementScratch& st, Index e) {
     const ElementCache& c = st.cache;
     Local a{};
-    for (int q = 0; q < c.size(); ++q) {
-      const auto& phi = c.phi(q);
-      const double w = c.jxw(q);
-      for (int i = 0; i < 6; ++i) {
-        const double wi = w * phi[i];
-        for (int j = i; j < 6; ++j) a[i][j] += wi * phi[j];
-      }
-    }
+    for (int q = 0; q < c.size(); ++q) add_point(c, q, a);
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < i; ++j) a[i][j] = a[j][i];
     add_element_matrix(m, s.mesh->elem_faces[e], a);
   });
 }
+}  // namespace
+
+void assemble_mass(const LevelStructure& s, CsrMatrix& m) {
+  assemble_symmetric(s, kMassGauss, false, m, [](const ElementCache& c, int q, Local& a) {
+    const auto& phi = c.phi(q);
+    const double w = c.jxw(q);
+    for (int i = 0; i < 6; ++i) {
+      const double wi = w * phi[i];
+      for (int j = i; j < 6; ++j) a[i][j] += wi * phi[j];
+    }
+  });
+}
 
 void assemble_laplacian(const LevelStructure& s, double coeff, CsrMatrix& l) {
-  reset_matrix(l, s.face_face);
-  assemble_elements(s, kLaplaceGauss, true, [&](ElementScratch& st, Index e) {
-    const ElementCache& c = st.cache;
-    Local a{};
-    for (int q = 0; q < c.size(); ++q) {
-      const auto& g = c.grad(q);
-      const double w = coeff * c.jxw(q);
-      for (int i = 0; i < 6; ++i) {
-        const Vec3 wi = w * g[i];
-        for (int j = i; j < 6; ++j) a[i][j] += core::dot(wi, g[j]);
-      }
+  assemble_symmetric(s, kLaplaceGauss, true, l, [coeff](const ElementCache& c, int q, Local& a) {
+    const auto& g = c.grad(q);
+    const double w = coeff * c.jxw(q);
+    for (int i = 0; i < 6; ++i) {
+      const Vec3 wi = w * g[i];
+      for (int j = i; j < 6; ++j) a[i][j] += core::dot(wi, g[j]);
     }
-    for (int i = 0; i < 6; ++i)
-      for (int j = 0; j < i; ++j) a[i][j] = a[j][i];
-    add_element_matrix(l, s.mesh->elem_faces[e], a);
   });
 }
 

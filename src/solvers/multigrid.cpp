@@ -11,18 +11,6 @@
 
 namespace tumble::solvers {
 
-const char* to_string(CycleType c) {
-  switch (c) {
-    case CycleType::V:
-      return "V";
-    case CycleType::F:
-      return "F";
-    case CycleType::W:
-      return "W";
-  }
-  return "?";
-}
-
 MultigridSolver::MultigridSolver(std::vector<MultigridLevel> levels, std::shared_ptr<Solver> coarse,
                                  CycleType cycle, int pre_steps, int post_steps)
     : levels_(std::move(levels)),

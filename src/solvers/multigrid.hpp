@@ -22,12 +22,15 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.hpp"
 #include "solvers/iterative_solver.hpp"
 
 namespace tumble::solvers {
 
 enum class CycleType { V, F, W };
-const char* to_string(CycleType c);
+/// The case-file spellings of `cycle` (core/enum_names.hpp).
+constexpr auto enum_names(CycleType) { return core::in_order<CycleType>({"V", "F", "W"}); }
+inline const char* to_string(CycleType c) { return core::to_string(c).data(); }
 
 /// One level of the hierarchy (deal.II's MGLevelObject entries in one struct).
 struct MultigridLevel {

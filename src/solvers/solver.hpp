@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "core/enum_names.hpp"
 #include "linalg/csr_matrix.hpp"
 #include "linalg/filter.hpp"
 
@@ -24,7 +25,12 @@ enum class SolveStatus {
   fixed_steps,     ///< ran a fixed number of iterations by design (smoothers, preconditioners)
 };
 
-const char* to_string(SolveStatus s);
+/// The status names in reports and logs (core/enum_names.hpp).
+constexpr auto enum_names(SolveStatus) {
+  return core::in_order<SolveStatus>(
+      {"converged", "max_iterations", "diverged", "stagnated", "fixed_steps"});
+}
+inline const char* to_string(SolveStatus s) { return core::to_string(s).data(); }
 
 struct SolveReport {
   SolveStatus status = SolveStatus::fixed_steps;

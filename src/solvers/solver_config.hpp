@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "core/enum_names.hpp"
 #include "solvers/multigrid.hpp"
 #include "solvers/solver.hpp"
 #include "solvers/ssor.hpp"
@@ -23,7 +24,12 @@ inline constexpr int kDefaultSmootherBlocks = 16;
 
 enum class SolverType { cg, bicgstab, multigrid, jacobi, ssor, ilu0, umfpack };
 /// The case-file spelling ("cg", "bicgstab", "multigrid", "jacobi", "ssor", "ilu0", "umfpack").
-const char* to_string(SolverType t);
+/// The case-file spellings of `type` (core/enum_names.hpp).
+constexpr auto enum_names(SolverType) {
+  return core::in_order<SolverType>(
+      {"cg", "bicgstab", "multigrid", "jacobi", "ssor", "ilu0", "umfpack"});
+}
+inline const char* to_string(SolverType t) { return core::to_string(t).data(); }
 
 /// Where a configuration sits in the tree; decides the defaults (docs/solvers.md):
 /// solver and coarse iterate to stopping criteria, preconditioner and smoother run a fixed

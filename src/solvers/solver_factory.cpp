@@ -15,26 +15,6 @@
 
 namespace tumble::solvers {
 
-const char* to_string(SolverType t) {
-  switch (t) {
-    case SolverType::cg:
-      return "cg";
-    case SolverType::bicgstab:
-      return "bicgstab";
-    case SolverType::multigrid:
-      return "multigrid";
-    case SolverType::jacobi:
-      return "jacobi";
-    case SolverType::ssor:
-      return "ssor";
-    case SolverType::ilu0:
-      return "ilu0";
-    case SolverType::umfpack:
-      return "umfpack";
-  }
-  return "?";
-}
-
 namespace {
 
 void set_mode(IterativeSolver& s, const SolverConfig& c) {

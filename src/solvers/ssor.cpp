@@ -14,18 +14,6 @@
 
 namespace tumble::solvers {
 
-const char* to_string(SsorVariant v) {
-  switch (v) {
-    case SsorVariant::symmetric:
-      return "symmetric";
-    case SsorVariant::forward:
-      return "forward";
-    case SsorVariant::backward:
-      return "backward";
-  }
-  return "?";
-}
-
 SsorSolver::SsorSolver(std::shared_ptr<const linalg::CsrMatrix> a,
                        std::shared_ptr<const linalg::Filter> filter, double omega,
                        SsorVariant variant, int blocks)

@@ -17,12 +17,18 @@
 #include <memory>
 #include <string>
 
+#include "core/enum_names.hpp"
 #include "solvers/matrix_smoother.hpp"
 #include "solvers/row_blocks.hpp"
 
 namespace tumble::solvers {
 
 enum class SsorVariant { symmetric, forward, backward };
+/// The case-file spellings of `variant` (core/enum_names.hpp).
+constexpr auto enum_names(SsorVariant) {
+  return core::in_order<SsorVariant>({"symmetric", "forward", "backward"});
+}
+inline const char* to_string(SsorVariant v) { return core::to_string(v).data(); }
 
 class SsorSolver final : public MatrixSmoother {
  public:
@@ -50,7 +56,5 @@ class SsorSolver final : public MatrixSmoother {
   Vector x_old_;  ///< blocked sweeps: the iterate before the sweep
   Vector r_;
 };
-
-const char* to_string(SsorVariant v);
 
 }  // namespace tumble::solvers

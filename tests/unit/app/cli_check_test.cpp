@@ -61,7 +61,10 @@ TEST(CliCheck, ValidCaseExitsZeroWithSummaryAndWritesNothing) {
   const Result r = cli.tumble("check case.toml", dir);
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("particles: 27"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("floor (plane"), std::string::npos) << r.out;
+  // The settings come from the key tables (config::settings_summary): the wall as given.
+  EXPECT_NE(r.out.find("[[dem.walls]] name = \"floor\", kind = \"plane\", material = \"glass\""),
+            std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find("100 steps"), std::string::npos) << r.out;  // 0.001 / 1e-5
   EXPECT_EQ(listing(dir), before);
 }

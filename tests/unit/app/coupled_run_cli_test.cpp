@@ -375,7 +375,7 @@ TEST(CoupledRunCli, BadInputExits2NamingFileLineAndKeyAndWritesNothing) {
   const Result li =
       cli.tumble("check case.toml", cli.make_case("line_interpolation", interpolated));
   ASSERT_EQ(li.status, 0) << li.err;
-  EXPECT_NE(li.out.find("(P28) line interpolation"), std::string::npos) << li.out;
+  EXPECT_NE(li.out.find("outside_rule = \"line_interpolation\""), std::string::npos) << li.out;
   const std::string outside =
       replace_once(kCube, "upper = [0.04, 0.04, 0.04]", "upper = [0.04, 0.04, 0.02]");
   cli.expect_refused(

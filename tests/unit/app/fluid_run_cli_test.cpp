@@ -190,9 +190,9 @@ steps = 2
         cli.make_case("trees", replace_once(text, "t_end = 0.3", "t_end = 0.1"));
     const Result check = cli.tumble("check case.toml", dir);
     ASSERT_EQ(check.status, 0) << check.err;
-    EXPECT_NE(check.out.find("fluid: rho = 2 kg/m^3, mu = 0.02 Pa s (nu = 0.01 m^2/s)"),
-              std::string::npos)
+    EXPECT_NE(check.out.find("[fluid] density = 2.0, viscosity = 0.02"), std::string::npos)
         << check.out;
+    EXPECT_NE(check.out.find("fluid: nu = mu / rho = 0.01 m^2/s"), std::string::npos) << check.out;
     EXPECT_NE(check.out.find("part 'wall' (id 0): no_slip (not listed)"), std::string::npos);
     EXPECT_NE(check.out.find("part 'lid' (id 1): moving_wall velocity (1, 0, 0)"),
               std::string::npos);

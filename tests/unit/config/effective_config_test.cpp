@@ -171,7 +171,7 @@ void expect_same(const config::CaseParams& a, const config::CaseParams& b) {
   EXPECT_EQ(a.output.frame_interval, b.output.frame_interval);
   EXPECT_EQ(a.output.series_interval, b.output.series_interval);
   EXPECT_EQ(a.output.write_walls, b.output.write_walls);
-  const config::DemParams &d = a.dem, &e = b.dem;
+  const dem::DemParams &d = a.dem, &e = b.dem;
   EXPECT_EQ(d.dt, e.dt);
   EXPECT_EQ(d.gravity, e.gravity);
   EXPECT_EQ(d.fluid_density, e.fluid_density);
@@ -262,8 +262,8 @@ TEST(EffectiveConfig, RoundTripFromAnotherFolderGivesSameParamsTextAndParticles)
   EXPECT_EQ(without_comments(config::effective_config_toml(b)), without_comments(text));
 
   // The particle file is found from the copy's folder: the same particles come out.
-  const dem::ParticleSet pa = dem::make_initial_particles(a);
-  const dem::ParticleSet pb = dem::make_initial_particles(b);
+  const dem::ParticleSet pa = dem::make_initial_particles(a.dem, a);
+  const dem::ParticleSet pb = dem::make_initial_particles(b.dem, b);
   ASSERT_EQ(pa.size(), 2u + 50u + 20u);
   ASSERT_EQ(pb.size(), pa.size());
   for (std::size_t i = 0; i < pa.size(); ++i) {
@@ -282,8 +282,8 @@ TEST(EffectiveConfig, ParseCaseOfTextEqualsLoadCaseOfFile) {
   EXPECT_EQ(a.key_lines, b.key_lines);
 }
 
-TEST(EffectiveConfig, MinimalCaseGetsTheDocumentedDefaults) {
-  const std::string text = R"(
+/// A case with only the required keys.
+const std::string kMinimal = R"(
 [run]
 t_end = 1
 [dem]
@@ -303,6 +303,9 @@ count = 1
 radius = 0.1
 material = "m"
 )";
+
+TEST(EffectiveConfig, MinimalCaseGetsTheDocumentedDefaults) {
+  const std::string& text = kMinimal;
   const config::CaseParams p = config::parse_case(text, dir("minimal") + "/case.toml");
   // Values of docs/case-file.md (written there independently of the code).
   EXPECT_EQ(p.run.name, "case");
@@ -313,22 +316,22 @@ material = "m"
   EXPECT_TRUE(p.output.write_walls);
   EXPECT_EQ(p.dem.gravity, (core::Vec3{0, 0, -9.81}));
   EXPECT_EQ(p.dem.fluid_density, 0.0);
-  EXPECT_EQ(p.dem.contact.normal, config::NormalLaw::hertz_jkr);
-  EXPECT_EQ(p.dem.contact.damping, config::NormalDamping::brilliantov);
-  EXPECT_EQ(p.dem.contact.tangential, config::TangentialLaw::spring_coulomb);
-  EXPECT_EQ(p.dem.contact.rolling, config::RollingLaw::spring_slider);
-  EXPECT_EQ(p.dem.integrator.kind, config::IntegratorKind::gear);
+  EXPECT_EQ(p.dem.contact.normal, dem::NormalLaw::hertz_jkr);
+  EXPECT_EQ(p.dem.contact.damping, dem::NormalDamping::brilliantov);
+  EXPECT_EQ(p.dem.contact.tangential, dem::TangentialLaw::spring_coulomb);
+  EXPECT_EQ(p.dem.contact.rolling, dem::RollingLaw::spring_slider);
+  EXPECT_EQ(p.dem.integrator.kind, dem::IntegratorKind::gear);
   EXPECT_EQ(p.dem.integrator.gear_order_translation, 4);
   EXPECT_EQ(p.dem.integrator.gear_order_rotation, 3);
   EXPECT_EQ(p.dem.neighbours.skin, 0.0);
   EXPECT_EQ(p.dem.neighbours.rebuild_fraction, 0.5);
-  const config::MaterialParams& m = p.dem.materials.at(0);
+  const dem::MaterialParams& m = p.dem.materials.at(0);
   EXPECT_EQ(m.poisson_ratio, 0.3);
   EXPECT_EQ(m.friction_static, 0.5);
   EXPECT_EQ(m.friction_dynamic, 0.4);
   EXPECT_EQ(m.dissipative_factor, 0.0);
-  const config::FillParams& f = p.dem.fills.at(0);
-  EXPECT_EQ(f.kind, config::FillKind::random);
+  const dem::FillParams& f = p.dem.fills.at(0);
+  EXPECT_EQ(f.kind, dem::FillKind::random);
   EXPECT_EQ(f.radius_spread, 0.0);
   EXPECT_EQ(f.seed, 1u);
   EXPECT_EQ(f.velocity, (core::Vec3{}));
@@ -343,3 +346,44 @@ material = "m"
 }
 
 }  // namespace
+
+namespace {
+
+/// The summary line of `section` (with its continuation lines), or "" when absent.
+std::string summary_line(const std::string& summary, const std::string& section) {
+  const std::size_t at = summary.find("    " + section + " ");
+  if (at == std::string::npos) return "";
+  std::size_t end = summary.find('\n', at);
+  while (end != std::string::npos && summary.compare(end + 1, 6, "      ") == 0)
+    end = summary.find('\n', end + 1);
+  return summary.substr(at, end == std::string::npos ? std::string::npos : end - at);
+}
+
+}  // namespace
+
+// The settings part of `tumble check` comes from the key tables: a key given at a non-default
+// value is listed, a key given at its documented default (docs/case-file.md: mu_s 0.5,
+// rebuild_fraction 0.5) or left out is not, required keys always are, and a table all at its
+// defaults says so.
+TEST(SettingsSummary, ListsTheKeysNotAtTheirDefaultPerTable) {
+  // The minimal case with mu_s and rebuild_fraction given at their defaults, nu not.
+  std::string text = kMinimal;
+  text.replace(text.find("[[dem.materials]]"), 0, "[dem.neighbours]\nrebuild_fraction = 0.5\n");
+  text.replace(text.find("tangential_stiffness"), 0,
+               "friction_static = 0.5\npoisson_ratio = 0.25\n");
+  const config::CaseParams p = config::parse_case(text, dir("summary") + "/case.toml");
+  const std::string s = config::settings_summary(p);
+  const std::string material = summary_line(s, "[[dem.materials]]");
+  for (const char* item : {"name = \"m\"", "youngs_modulus = ", "density = 1000",
+                           "poisson_ratio = 0.25", "tangential_stiffness = 1"})
+    EXPECT_NE(material.find(item), std::string::npos) << item << " missing in\n" << s;
+  EXPECT_EQ(material.find("friction_static"), std::string::npos) << s;
+  EXPECT_EQ(material.find("friction_dynamic"), std::string::npos) << s;
+  EXPECT_EQ(summary_line(s, "[dem.neighbours]"), "    [dem.neighbours] defaults") << s;
+  EXPECT_EQ(summary_line(s, "[dem.contact]"), "    [dem.contact] defaults") << s;
+  EXPECT_NE(summary_line(s, "[run]").find("t_end = 1.0"), std::string::npos) << s;
+  EXPECT_NE(summary_line(s, "[dem]").find("dt = 1e-05"), std::string::npos) << s;
+  // Every line fits in 100 columns.
+  std::istringstream in(s);
+  for (std::string line; std::getline(in, line);) EXPECT_LE(line.size(), 100u) << line;
+}
