@@ -7,7 +7,9 @@
 #    velocity-Verlet cases of step 1 (a packing per size);
 # 3. one Navier-Stokes macro step of the ten Cate box at the seed size (bench/ns_step/run.sh,
 #    1 and 2 threads);
-# 4. the DFG 3D-1Z time to the steady state on levels 1-3 (bench/dfg/run.sh, one thread).
+# 4. the DFG 3D-1Z time to the steady state on levels 1-3 (bench/dfg/run.sh, one thread);
+# 5. a window of fluid steps of the shipped ten Cate E4 case with the STREAM copy of the same
+#    run (bench/ten_cate_e4/run.sh, 1 and 2 threads).
 # Timings are only meaningful on an otherwise idle machine: every step waits (up to
 # BENCH_WAIT_MINUTES, default 60) until the 1-minute load average is below BENCH_MAX_LOAD
 # (default 1.2; 0 = do not wait). Results: BUILD_DIR/bench/results/ and
@@ -46,5 +48,8 @@ echo "### Navier-Stokes macro step (ten Cate box, 80 x 80 x 128)"
 MAX_LOAD="$max_load" WAIT_MINUTES="$wait_minutes" bash "$here/ns_step/run.sh" "$build_dir"
 echo "### DFG 3D-1Z time to the steady state"
 bash "$here/dfg/run.sh" "$build_dir" --max-load "$max_load" --wait-minutes "$wait_minutes"
+echo "### ten Cate E4 as shipped: a window of fluid steps with the STREAM copy of the same run"
+bash "$here/ten_cate_e4/run.sh" "$build_dir" --threads "1 2" --max-load "$max_load" \
+  --wait-minutes "$wait_minutes"
 echo "benchmark results: $out/, $build_dir/bench/dem_packing/results.md," \
-  "$build_dir/bench/ns_step_results/ and $build_dir/bench/dfg/"
+  "$build_dir/bench/ns_step_results/, $build_dir/bench/dfg/ and $build_dir/bench/ten_cate_e4/"

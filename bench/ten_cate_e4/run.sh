@@ -1,0 +1,106 @@
+#!/usr/bin/env bash
+# Ten Cate E4 at the seed's resolution (cases/ten_cate_e4/case.toml, 80 x 80 x 128 elements):
+# a fixed window of fluid steps from rest, run by `tumble run` as a user runs it, with the
+# seconds per step, the phase split of the step, the peak memory per unknown and, measured in
+# the same run, the STREAM copy bandwidth (bench/spmv_bench, BM_StreamCopy) with the same
+# thread count, so that the step time can be read against the hardware (issue 20).
+#
+#   bash bench/ten_cate_e4/run.sh BUILD_DIR [options]
+#     --steps N          fluid steps of the window, from rest (default 10: t_end = 10 x 5 ms)
+#     --threads "1 2"    thread counts, one run each (default "2")
+#     --max-load L       wait until the 1-minute load average is below L before each run
+#                        (default 1.2; 0 = do not wait)
+#     --wait-minutes M   give up waiting after M minutes and run anyway (default 60)
+#
+# The case is run as shipped except t_end (the window), no frames or checkpoints, and the
+# output folder. Results: BUILD_DIR/bench/ten_cate_e4/t<threads>/ (the run folder, its log)
+# and BUILD_DIR/bench/ten_cate_e4/results.md. Figures go to docs/performance.md.
+set -euo pipefail
+
+build_dir=$(cd "${1:?usage: run.sh BUILD_DIR [options]}" && pwd)
+shift
+steps=10
+threads="2"
+max_load=1.2
+wait_minutes=60
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --steps) steps=$2; shift 2 ;;
+    --threads) threads=$2; shift 2 ;;
+    --max-load) max_load=$2; shift 2 ;;
+    --wait-minutes) wait_minutes=$2; shift 2 ;;
+    *) echo "run.sh: unknown option '$1'" >&2; exit 2 ;;
+  esac
+done
+case "$steps" in ''|*[!0-9]*|0) echo "run.sh: --steps must be a positive integer" >&2; exit 2 ;; esac
+
+here=$(cd "$(dirname "$0")" && pwd)
+repo=$(cd "$here/../.." && pwd)
+tumble="$build_dir/tumble"
+stream="$build_dir/bench/spmv_bench"
+for exe in "$tumble" "$stream"; do
+  [ -x "$exe" ] || { echo "run.sh: $exe not built (cmake --build $build_dir)" >&2; exit 1; }
+done
+source "$here/../wait_quiet.sh"
+out="$build_dir/bench/ten_cate_e4"
+mkdir -p "$out"
+
+# The shipped case with the window's t_end, no frames, no checkpoints, the sphere file absolute.
+dt=$(sed -n 's/^dt = \([0-9.e-]*\).*/\1/p' "$repo/cases/ten_cate_e4/case.toml" | head -1)
+t_end=$(python3 -c "print(repr($steps * $dt))")
+case_file="$out/case.toml"
+sed -e "s|^t_end = .*|t_end = $t_end|" \
+    -e "s|^frame_interval = .*|frame_interval = 0.0|" \
+    -e "s|^checkpoint_interval = .*|checkpoint_interval = 0.0|" \
+    -e "s|^file = \"sphere.csv\"|file = \"$repo/cases/ten_cate_e4/sphere.csv\"|" \
+    "$repo/cases/ten_cate_e4/case.toml" > "$case_file"
+grep -q "^t_end = $t_end" "$case_file" || { echo "run.sh: could not set t_end" >&2; exit 1; }
+
+results="$out/results.md"
+{
+  echo "# ten Cate E4, 80 x 80 x 128, $steps fluid steps of $dt s from rest"
+  echo
+  echo "Machine: $(nproc) cores, $(awk '/MemTotal/ {printf "%.1f GiB", $2 / 1048576}' /proc/meminfo); $(date -u +%Y-%m-%dT%H:%MZ); commit $(git -C "$repo" rev-parse --short HEAD 2>/dev/null || echo unknown)"
+  echo
+} > "$results"
+
+for t in $threads; do
+  wait_for_quiet
+  # STREAM copy with the same thread count, just before the run.
+  copy=$(OMP_NUM_THREADS=$t "$stream" --benchmark_filter="BM_StreamCopy/threads:$t/" \
+           --benchmark_format=json 2>/dev/null |
+         python3 -c 'import json,sys; print("%.2f" % json.load(sys.stdin)["benchmarks"][0]["GB/s"])')
+  run="$out/t$t"
+  echo "== $t thread(s): STREAM copy $copy GB/s; running $steps steps (load $(cut -d' ' -f1 /proc/loadavg))"
+  /usr/bin/time -f "%M" -o "$out/t$t.rss" \
+    "$tumble" run "$case_file" -o "$run" --overwrite --threads "$t" -q > "$out/t$t.log" 2>&1
+  python3 - "$run/summary.txt" "$out/t$t.rss" "$t" "$copy" "$steps" >> "$results" <<'PY'
+import re, sys
+summary, rss_file, threads, copy, steps = sys.argv[1:6]
+text = open(summary).read()
+per_step = float(re.search(r"([0-9.]+) s per step", text).group(1))
+elements = int(re.search(r"(\d+) elements on the finest", text).group(1))
+phases = dict((m.group(1).strip(), float(m.group(2)))
+              for m in re.finditer(r"^(\w[\w :,]*?)\s+([0-9.]+)\s+[0-9.]+%$", text, re.M))
+rss = int(open(rss_file).read().split()[-1]) * 1024
+# Unknowns of the finest level: 3 velocity components per face, one pressure per element
+# (box mesh: faces = 3 n + the boundary faces of nx x ny x nz = 80 x 80 x 128).
+nx, ny, nz = 80, 80, 128
+faces = (nx + 1) * ny * nz + nx * (ny + 1) * nz + nx * ny * (nz + 1)
+unknowns = 3 * faces + elements
+step_phases = [k for k in phases if k not in ("setup", "rows", "frames", "checkpoint", "other")]
+step_total = sum(phases[k] for k in step_phases)
+print(f"## {threads} thread(s)\n")
+print(f"- STREAM copy: {copy} GB/s ({threads} thread(s), measured just before the run)")
+print(f"- {per_step:.3f} s per fluid step over {steps} steps; set-up {phases.get('setup', 0):.1f} s")
+print(f"- peak resident memory {rss / 2**30:.2f} GiB = {rss / unknowns:.0f} bytes per unknown "
+      f"({unknowns:,} unknowns: 3 x {faces:,} faces + {elements:,} elements)\n")
+print("| phase of the step | seconds per step | share |")
+print("|---|---|---|")
+for k in step_phases:
+    print(f"| {k} | {phases[k] / int(steps):.3f} | {100 * phases[k] / step_total:.1f} % |")
+print()
+PY
+  tail -n 20 "$results"
+done
+echo "results: $results"
