@@ -10,11 +10,13 @@
 /// Bandwidth counters count the minimal traffic, each array once: SpMV 12 nnz (values +
 /// int32 columns) + 8 (n+1) (row pointers) + 8 n (x) + 8 n (y); a Jacobi sweep adds d, omega/a_ii
 /// and the old iterate (12 nnz + 40 n); an SSOR sweep is two such passes. STREAM copy counts
-/// 16 bytes per entry, triad 24 (no write-allocate), like STREAM. vs_copy = kernel GB/s divided
+/// 16 bytes per entry, triad 24 (no write-allocate), like STREAM, on arrays of at least four
+/// times the last-level cache (stream_entries()). vs_copy = kernel GB/s divided
 /// by the copy GB/s measured with the same thread count. The goal is vs_copy >= 0.7.
 /// Sweep times are differences of k+1 and 1 steps over k (the first step from zero is cheaper).
 #include <benchmark/benchmark.h>
 #include <omp.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -121,14 +123,23 @@ double spmv_bytes(const CsrMatrix& a) {
   return 12.0 * static_cast<double>(a.pattern().nnz()) + 8.0 * (a.rows() + 1) + 16.0 * a.rows();
 }
 
-constexpr std::size_t kStreamN = 20'000'000;  // 160 MB per array: far beyond any cache
+/// Entries per STREAM array: STREAM's rule of at least four times the last-level cache
+/// (sysconf; this VM reports 508 MiB, so 2 GiB per array), and at least 160 MB.
+std::size_t stream_entries() {
+  static const std::size_t n = [] {
+    const long llc = sysconf(_SC_LEVEL3_CACHE_SIZE);
+    const std::size_t by_cache = llc > 0 ? 4 * static_cast<std::size_t>(llc) / 8 : 0;
+    return std::max<std::size_t>(20'000'000, by_cache);
+  }();
+  return n;
+}
 
 /// Copy bandwidth in bytes/s for a thread count, measured once (for vs_copy).
 double copy_rate(int threads) {
   static std::map<int, double> cache;
   if (auto it = cache.find(threads); it != cache.end()) return it->second;
   omp_set_num_threads(threads);
-  Vector a(kStreamN, 1.0), b(kStreamN, 2.0);
+  Vector a(stream_entries(), 1.0), b(stream_entries(), 2.0);
   double best = 1e30;
   for (int rep = 0; rep < 10; ++rep) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -136,7 +147,7 @@ double copy_rate(int threads) {
     best = std::min(best,
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
-  return cache[threads] = 16.0 * kStreamN / best;
+  return cache[threads] = 16.0 * stream_entries() / best;
 }
 
 /// Runs `kernel` per iteration with manual timing and sets GB/s (and vs_copy if copy > 0).
@@ -158,8 +169,8 @@ void timed(benchmark::State& state, double bytes, double copy, Kernel&& kernel) 
 
 void BM_StreamCopy(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
-  Vector a(kStreamN, 1.0), b(kStreamN, 2.0);
-  timed(state, 16.0 * kStreamN, 0.0, [&] { tumble::linalg::copy(a, b); });
+  Vector a(stream_entries(), 1.0), b(stream_entries(), 2.0);
+  timed(state, 16.0 * stream_entries(), 0.0, [&] { tumble::linalg::copy(a, b); });
 }
 
 /// STREAM-like read: sum of one vector (8 bytes per entry, no stores). Eight independent
@@ -171,10 +182,10 @@ void BM_StreamRead(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   const double copy = copy_rate(threads);
   omp_set_num_threads(threads);
-  Vector a(kStreamN, 1.0);
-  const auto n = static_cast<std::ptrdiff_t>(kStreamN);
+  Vector a(stream_entries(), 1.0);
+  const auto n = static_cast<std::ptrdiff_t>(stream_entries());
   double sink = 0.0;
-  timed(state, 8.0 * kStreamN, copy, [&] {
+  timed(state, 8.0 * stream_entries(), copy, [&] {
     const double* ad = a.data();
     double s[8] = {};
 #pragma omp parallel for schedule(static) reduction(+ : s[:8])
@@ -189,9 +200,9 @@ void BM_StreamTriad(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   const double copy = copy_rate(threads);
   omp_set_num_threads(threads);
-  Vector a(kStreamN, 1.0), b(kStreamN, 2.0), c(kStreamN, 0.5);
-  const auto n = static_cast<std::ptrdiff_t>(kStreamN);
-  timed(state, 24.0 * kStreamN, copy, [&] {
+  Vector a(stream_entries(), 1.0), b(stream_entries(), 2.0), c(stream_entries(), 0.5);
+  const auto n = static_cast<std::ptrdiff_t>(stream_entries());
+  timed(state, 24.0 * stream_entries(), copy, [&] {
     double* ad = a.data();
     const double* bd = b.data();
     const double* cd = c.data();
