@@ -6,7 +6,11 @@
 # thread count, so that the step time can be read against the hardware (issue 20).
 #
 #   bash bench/ten_cate_e4/run.sh BUILD_DIR [options]
-#     --steps N          fluid steps of the window, from rest (default 10: t_end = 10 x 5 ms)
+#     --steps N          fluid steps of the window (default 10)
+#     --from T           start the window at t = T s (a multiple of the 5 ms step), restarting
+#                        from a checkpoint at T that the first use computes once from rest
+#                        (BUILD_DIR/bench/ten_cate_e4/from_T/); default 0: from rest. The
+#                        settling plateau, whose steps cost the most, is at T = 0.4 .. 1.0 s.
 #     --threads "1 2"    thread counts, one run each (default "2")
 #     --max-load L       wait until the 1-minute load average is below L before each run
 #                        (default 1.2; 0 = do not wait)
@@ -20,12 +24,14 @@ set -euo pipefail
 build_dir=$(cd "${1:?usage: run.sh BUILD_DIR [options]}" && pwd)
 shift
 steps=10
+from=0
 threads="2"
 max_load=1.2
 wait_minutes=60
 while [ $# -gt 0 ]; do
   case "$1" in
     --steps) steps=$2; shift 2 ;;
+    --from) from=$2; shift 2 ;;
     --threads) threads=$2; shift 2 ;;
     --max-load) max_load=$2; shift 2 ;;
     --wait-minutes) wait_minutes=$2; shift 2 ;;
@@ -45,20 +51,38 @@ source "$here/../wait_quiet.sh"
 out="$build_dir/bench/ten_cate_e4"
 mkdir -p "$out"
 
-# The shipped case with the window's t_end, no frames, no checkpoints, the sphere file absolute.
+# The shipped case with another t_end and checkpoint interval, no frames, the sphere file
+# absolute: make_case FILE T_END CHECKPOINT_INTERVAL.
 dt=$(sed -n 's/^dt = \([0-9.e-]*\).*/\1/p' "$repo/cases/ten_cate_e4/case.toml" | head -1)
-t_end=$(python3 -c "print(repr($steps * $dt))")
+make_case() {
+  sed -e "s|^t_end = .*|t_end = $2|" \
+      -e "s|^frame_interval = .*|frame_interval = 0.0|" \
+      -e "s|^checkpoint_interval = .*|checkpoint_interval = $3|" \
+      -e "s|^file = \"sphere.csv\"|file = \"$repo/cases/ten_cate_e4/sphere.csv\"|" \
+      "$repo/cases/ten_cate_e4/case.toml" > "$1"
+  grep -q "^t_end = $2" "$1" || { echo "run.sh: could not set t_end in $1" >&2; exit 1; }
+}
+from_steps=$(python3 -c "
+n = round($from / $dt)
+if n < 0 or abs(n * $dt - $from) > 1e-9: raise SystemExit('run.sh: --from must be a multiple of $dt')
+print(n)") || exit 2
+t_end=$(python3 -c "print(repr(($from_steps + $steps) * $dt))")
 case_file="$out/case.toml"
-sed -e "s|^t_end = .*|t_end = $t_end|" \
-    -e "s|^frame_interval = .*|frame_interval = 0.0|" \
-    -e "s|^checkpoint_interval = .*|checkpoint_interval = 0.0|" \
-    -e "s|^file = \"sphere.csv\"|file = \"$repo/cases/ten_cate_e4/sphere.csv\"|" \
-    "$repo/cases/ten_cate_e4/case.toml" > "$case_file"
-grep -q "^t_end = $t_end" "$case_file" || { echo "run.sh: could not set t_end" >&2; exit 1; }
+make_case "$case_file" "$t_end" 0.0
+start=""
+if [ "$from_steps" -gt 0 ]; then
+  start="$out/from_$from"
+  if [ ! -f "$start/checkpoint_latest.h5" ]; then
+    t_from=$(python3 -c "print(repr($from_steps * $dt))")
+    make_case "$out/case_from.toml" "$t_from" "$t_from"
+    echo "== computing the start at t = $t_from s once ($from_steps steps from rest) into $start"
+    "$tumble" run "$out/case_from.toml" -o "$start" --overwrite -q > "$out/from_$from.log" 2>&1
+  fi
+fi
 
 results="$out/results.md"
 {
-  echo "# ten Cate E4, 80 x 80 x 128, $steps fluid steps of $dt s from rest"
+  echo "# ten Cate E4, 80 x 80 x 128, $steps fluid steps of $dt s from t = $from s"
   echo
   echo "Machine: $(nproc) cores, $(awk '/MemTotal/ {printf "%.1f GiB", $2 / 1048576}' /proc/meminfo); $(date -u +%Y-%m-%dT%H:%MZ); commit $(git -C "$repo" rev-parse --short HEAD 2>/dev/null || echo unknown)"
   echo
@@ -71,9 +95,17 @@ for t in $threads; do
            --benchmark_format=json 2>/dev/null |
          python3 -c 'import json,sys; print("%.2f" % json.load(sys.stdin)["benchmarks"][0]["GB/s"])')
   run="$out/t$t"
-  echo "== $t thread(s): STREAM copy $copy GB/s; running $steps steps (load $(cut -d' ' -f1 /proc/loadavg))"
+  echo "== $t thread(s): STREAM copy $copy GB/s; running $steps steps from t = $from s (load $(cut -d' ' -f1 /proc/loadavg))"
+  restart=()
+  if [ -n "$start" ]; then
+    rm -rf "$run"
+    cp -a "$start" "$run"  # the window continues a copy of the start, which stays as it is
+    restart=(--restart "$run/checkpoint_latest.h5")
+  else
+    restart=(--overwrite)
+  fi
   /usr/bin/time -f "%M" -o "$out/t$t.rss" \
-    "$tumble" run "$case_file" -o "$run" --overwrite --threads "$t" -q > "$out/t$t.log" 2>&1
+    "$tumble" run "$case_file" -o "$run" "${restart[@]}" --threads "$t" -q > "$out/t$t.log" 2>&1
   python3 - "$run/summary.txt" "$out/t$t.rss" "$t" "$copy" "$steps" >> "$results" <<'PY'
 import re, sys
 summary, rss_file, threads, copy, steps = sys.argv[1:6]
