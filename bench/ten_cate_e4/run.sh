@@ -80,6 +80,10 @@ if [ "$from_steps" -gt 0 ]; then
   fi
 fi
 
+# Faces of the finest level, from the mesh report of `tumble check` (its last "level" line).
+faces=$("$tumble" check "$case_file" | sed -n 's/^ *level [0-9]*: [0-9]* elements.*, \([0-9]*\) faces.*/\1/p' | tail -1)
+[ -n "$faces" ] || { echo "run.sh: no face count in the check report" >&2; exit 1; }
+
 results="$out/results.md"
 {
   echo "# ten Cate E4, 80 x 80 x 128, $steps fluid steps of $dt s from t = $from s"
@@ -106,19 +110,17 @@ for t in $threads; do
   fi
   /usr/bin/time -f "%M" -o "$out/t$t.rss" \
     "$tumble" run "$case_file" -o "$run" "${restart[@]}" --threads "$t" -q > "$out/t$t.log" 2>&1
-  python3 - "$run/summary.txt" "$out/t$t.rss" "$t" "$copy" "$steps" >> "$results" <<'PY'
+  python3 - "$run/summary.txt" "$out/t$t.rss" "$t" "$copy" "$steps" "$faces" >> "$results" <<'PY'
 import re, sys
-summary, rss_file, threads, copy, steps = sys.argv[1:6]
+summary, rss_file, threads, copy, steps, faces = sys.argv[1:7]
+faces = int(faces)
 text = open(summary).read()
 per_step = float(re.search(r"([0-9.]+) s per step", text).group(1))
 elements = int(re.search(r"(\d+) elements on the finest", text).group(1))
 phases = dict((m.group(1).strip(), float(m.group(2)))
               for m in re.finditer(r"^(\w[\w :,]*?)\s+([0-9.]+)\s+[0-9.]+%$", text, re.M))
 rss = int(open(rss_file).read().split()[-1]) * 1024
-# Unknowns of the finest level: 3 velocity components per face, one pressure per element
-# (box mesh: faces = 3 n + the boundary faces of nx x ny x nz = 80 x 80 x 128).
-nx, ny, nz = 80, 80, 128
-faces = (nx + 1) * ny * nz + nx * (ny + 1) * nz + nx * ny * (nz + 1)
+# Unknowns of the finest level: 3 velocity components per face, one pressure per element.
 unknowns = 3 * faces + elements
 step_phases = [k for k in phases if k not in ("setup", "rows", "frames", "checkpoint", "other")]
 step_total = sum(phases[k] for k in step_phases)

@@ -7,12 +7,11 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <iterator>
-#include <sstream>
 #include <unordered_map>
 
 #include "core/error.hpp"
+#include "io/output_files.hpp"
 
 namespace tumble::io {
 
@@ -72,14 +71,7 @@ constexpr const char* kTrackedHeader = "time,id,x,y,z,vx,vy,vz,wx,wy,wz,fx,fy,fz
 long resume_csv(const fs::path& path, const std::string& header, ResumeAt at) {
   std::error_code ec;
   if (!fs::exists(path, ec)) return -1;
-  std::string text;
-  {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw core::Error(fmt::format("cannot read '{}' to resume it", path.string()));
-    std::ostringstream all;
-    all << in.rdbuf();
-    text = all.str();
-  }
+  const std::string text = read_file_to_resume(path);
   const std::size_t eol = text.find('\n');
   if (eol == std::string::npos || text.compare(0, eol, header) != 0) {
     throw core::Error(

@@ -9,6 +9,8 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -87,6 +89,14 @@ void replace_with_link(const fs::path& target, const fs::path& name) {
     fail_errno("cannot rename onto", name, err);
   }
   sync_path(name.has_parent_path() ? name.parent_path() : fs::path("."));
+}
+
+std::string read_file_to_resume(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream all;
+  all << in.rdbuf();
+  if (!in) throw core::Error(fmt::format("cannot read '{}' to resume it", path.string()));
+  return all.str();
 }
 
 void write_text_file_atomic(const fs::path& path, std::string_view text) {

@@ -23,6 +23,10 @@ void create_output_directory(const std::filesystem::path& dir);
 /// previous contents of `path`, if any, are then left untouched.
 void write_text_file_atomic(const std::filesystem::path& path, std::string_view text);
 
+/// The whole text of an output file that a restart resumes; core::Error("cannot read '<path>'
+/// to resume it") when it cannot be read.
+std::string read_file_to_resume(const std::filesystem::path& path);
+
 /// Replaces `path` atomically by a file that `write` creates at the temporary path it is given
 /// (path + ".tmp"; e.g. an HDF5 file, closed before write returns): the temporary file is
 /// fsync'ed and renamed onto `path`, then the folder is fsync'ed. If `write` throws, the

@@ -4,10 +4,9 @@
 #include <fmt/format.h>
 
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
 #include "core/error.hpp"
+#include "io/output_files.hpp"
 #include "io/xdmf_text.hpp"
 
 namespace tumble::io::xdmf {
@@ -18,14 +17,7 @@ std::vector<FrameGrid> read_frame_grids(const fs::path& path, std::string_view n
   std::vector<FrameGrid> out;
   std::error_code ec;
   if (!fs::exists(path, ec)) return out;
-  std::string text;
-  {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream all;
-    all << in.rdbuf();
-    if (!in) throw core::Error(fmt::format("cannot read '{}' to resume it", path.string()));
-    text = all.str();
-  }
+  const std::string text = read_file_to_resume(path);
   const std::string open = fmt::format("      <Grid Name=\"{}_", name);
   const std::string close = "      </Grid>\n";
   const std::string time_key = "<Time Value=\"";
