@@ -214,6 +214,7 @@ FluidCase make_fluid_case(const config::CaseParams& p, const mesh::MeshHierarchy
   s.convection = convection(f.stabilisation);
   s.convection_enabled = f.convection;
   s.lumped_mass = f.lumped_mass;
+  s.nonlinear.method = f.nonlinear.method;
   s.nonlinear.rel_tol = f.nonlinear.rel_tol;
   s.nonlinear.abs_tol = f.nonlinear.abs_tol;
   s.nonlinear.max_iter = f.nonlinear.max_iter;

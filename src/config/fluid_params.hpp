@@ -19,6 +19,7 @@
 #include "core/enum_names.hpp"
 #include "core/vec3.hpp"
 #include "fem/convection_options.hpp"
+#include "fluid/linearisation.hpp"
 #include "fluid/time_scheme.hpp"
 #include "solvers/solver_config.hpp"
 
@@ -57,6 +58,7 @@ struct FluidStabilisationParams {
 
 /// [fluid.nonlinear] (fluid::NonlinearControl)
 struct FluidNonlinearParams {
+  fluid::Linearisation method = fluid::Linearisation::defect_correction;
   double rel_tol = 1e-5;
   double abs_tol = 1e-12;
   int max_iter = 10;

@@ -75,16 +75,31 @@ const KeyTable<FluidStabilisationParams>& fluid_stabilisation_keys() {
 
 const KeyTable<FluidNonlinearParams>& fluid_nonlinear_keys() {
   using N = FluidNonlinearParams;
+  using M = fluid::Linearisation;
+  const std::function<bool(const N&)> iterated = [](const N& n) {
+    return n.method == M::defect_correction;
+  };
+  const std::function<std::string(const N&)> why = [](const N& n) {
+    return "not used with method = '" + std::string(core::to_string(n.method)) +
+           "' (one linear solve per sub-step; applies to 'defect_correction')";
+  };
   static const KeyTable<N> keys = {
-      number_key("rel_tol", &N::rel_tol, Need::defaulted, Bound{0.0, 1.0, false, true},
-                 "converged when ||defect|| <= rel_tol ||initial defect||"),
-      number_key("abs_tol", &N::abs_tol, Need::defaulted, non_negative(),
-                 "... or ||defect|| <= abs_tol"),
-      integer_key("max_iter", &N::max_iter, Need::defaulted, 1, 10000, "iteration limit"),
-      integer_key("min_iter", &N::min_iter, Need::defaulted, 0, 10000,
-                  "iterations done at least (<= max_iter)"),
-      number_key("damping", &N::damping, Need::defaulted, Bound{0.0, 2.0, true, true},
-                 "u += damping * correction"),
+      enum_key("method", &N::method,
+               "fixed-point defect correction, or one solve about the extrapolated velocity"),
+      only_if(number_key("rel_tol", &N::rel_tol, Need::defaulted, Bound{0.0, 1.0, false, true},
+                         "converged when ||defect|| <= rel_tol ||initial defect||"),
+              iterated, why),
+      only_if(number_key("abs_tol", &N::abs_tol, Need::defaulted, non_negative(),
+                         "... or ||defect|| <= abs_tol"),
+              iterated, why),
+      only_if(integer_key("max_iter", &N::max_iter, Need::defaulted, 1, 10000, "iteration limit"),
+              iterated, why),
+      only_if(integer_key("min_iter", &N::min_iter, Need::defaulted, 0, 10000,
+                          "iterations done at least (<= max_iter)"),
+              iterated, why),
+      only_if(number_key("damping", &N::damping, Need::defaulted, Bound{0.0, 2.0, true, true},
+                         "u += damping * correction"),
+              iterated, why),
   };
   return keys;
 }

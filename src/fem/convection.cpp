@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "fem/burgers_element.hpp"
 #include "fem/convection_kernel.hpp"
+#include "fem/element_loop.hpp"
 #include "fem/q1t_assembly.hpp"
 #include "mesh/hex_map.hpp"
 
@@ -45,15 +46,12 @@ bool scatter(const CsrPattern& p, double* v, const std::array<Index, 6>& faces, 
   return ok;
 }
 
-void assemble_operator(const LevelStructure& s, const std::array<const Vector*, 3>& u,
-                       const ConvectionOptions& opt, const Terms& w, CsrMatrix& out) {
-  const BurgersElementMatrices elements(s, u, opt, w);
-  reset_matrix(out, s.face_face);
-  const mesh::MeshLevel& m = *s.mesh;
-  const CsrPattern& pattern = out.pattern();
-  double* values = out.values().data();
+/// body(e, a) with the matrix a of every element of the level, colour by colour (writes into
+/// the element's face rows do not race); a degenerate element is an error after the loop.
+template <class Body>
+void for_each_element_matrix(const BurgersElementMatrices& elements, const LevelStructure& s,
+                             Body&& body) {
   Index bad = std::numeric_limits<Index>::max();
-  bool outside = false;
   for_each_element_coloured(
       s.colouring, [&] { return BurgersKernel(elements.n_general()); },
       [&](BurgersKernel& k, Index e) {
@@ -63,18 +61,60 @@ void assemble_operator(const LevelStructure& s, const std::array<const Vector*, 
           bad = std::min(bad, e);
           return;
         }
-        if (!scatter(pattern, values, m.elem_faces[e], a)) {
-#pragma omp atomic write
-          outside = true;
-        }
+        body(e, a);
       });
-  if (bad != std::numeric_limits<Index>::max())
-    throw core::Error("fem: element " + std::to_string(bad) +
-                      " is degenerate (singular Q1~ basis or non-positive Jacobian)");
+  if (bad != std::numeric_limits<Index>::max()) detail::throw_degenerate(bad);
+}
+
+void assemble_operator(const LevelStructure& s, const std::array<const Vector*, 3>& u,
+                       const ConvectionOptions& opt, const Terms& w, CsrMatrix& out) {
+  const BurgersElementMatrices elements(s, u, opt, w);
+  reset_matrix(out, s.face_face);
+  const mesh::MeshLevel& m = *s.mesh;
+  const CsrPattern& pattern = out.pattern();
+  double* values = out.values().data();
+  bool outside = false;
+  for_each_element_matrix(elements, s, [&](Index e, const Pad6& a) {
+    if (!scatter(pattern, values, m.elem_faces[e], a)) {
+#pragma omp atomic write
+      outside = true;
+    }
+  });
   if (outside) throw core::Error("fem convection: element entry outside the matrix pattern");
 }
 
 }  // namespace
+
+void apply_burgers_operator(const LevelStructure& s, const std::array<const Vector*, 3>& u,
+                            const ConvectionOptions& opt, const BurgersCoefficients& c,
+                            const std::array<const Vector*, 3>& x,
+                            const std::array<Vector*, 3>& y) {
+  const BurgersElementMatrices elements(s, u, opt, BurgersElementMatrices::burgers(opt, c));
+  const mesh::MeshLevel& m = *s.mesh;
+  const auto nf = static_cast<std::size_t>(m.num_faces());
+  for (int k = 0; k < 3; ++k) {
+    if (x[k] == nullptr || x[k]->size() != nf || y[k] == nullptr || y[k] == x[k])
+      throw core::Error("fem apply_burgers_operator: component " + std::to_string(k) +
+                        " missing, not of size num_faces or aliased");
+    y[k]->assign(nf, 0.0);
+  }
+  const std::array<const double*, 3> xd = {x[0]->data(), x[1]->data(), x[2]->data()};
+  const std::array<double*, 3> yd = {y[0]->data(), y[1]->data(), y[2]->data()};
+  for_each_element_matrix(elements, s, [&](Index e, const Pad6& a) {
+    const auto& faces = m.elem_faces[e];
+    for (int comp = 0; comp < 3; ++comp) {
+      const double* xc = xd[comp];
+      double* yc = yd[comp];
+      double xl[6];
+      for (int j = 0; j < 6; ++j) xl[j] = xc[faces[j]];
+      for (int i = 0; i < 6; ++i) {
+        double v = 0.0;
+        for (int j = 0; j < 6; ++j) v += a.m[i][j] * xl[j];
+        yc[faces[i]] += v;
+      }
+    }
+  });
+}
 
 double streamline_diffusion_delta(const ConvectionOptions& opt, double h_t, double unorm_t,
                                   double unorm_max) {

@@ -93,6 +93,17 @@ void assemble_burgers_matrix(const LevelStructure& s, const std::array<const lin
                              const ConvectionOptions& opt, const BurgersCoefficients& c,
                              linalg::CsrMatrix& a);
 
+/// y[c] = (alpha M + beta (nu L + K(u))) x[c] for the three components, without a matrix: the
+/// element matrices of assemble_burgers_matrix applied element by element, colour by colour
+/// (deterministic for every thread count). Equal to assemble_burgers_matrix(...).apply(x[c])
+/// up to round-off (the sums run in element order instead of row order), at the cost of the
+/// element matrices alone: no matrix is zeroed, scattered into or read back. y[c] is resized
+/// to num_faces; x[c] and y[c] must not alias.
+void apply_burgers_operator(const LevelStructure& s, const std::array<const linalg::Vector*, 3>& u,
+                            const ConvectionOptions& opt, const BurgersCoefficients& c,
+                            const std::array<const linalg::Vector*, 3>& x,
+                            const std::array<linalg::Vector*, 3>& y);
+
 /// delta_T of the streamline diffusion for an element with mesh width h_t and velocity norm
 /// unorm_t, on a level with max face velocity unorm_max (formula above; nu = 0 gives the limit
 /// Re_T -> infinity; a vanishing denominator gives 0).

@@ -81,22 +81,27 @@ void BurgersStep::apply_mass(const Vector& x, Vector& y) const {
 }
 
 void BurgersStep::explicit_rhs(const std::array<Vector, 3>& u_old, double explicit_k,
-                               std::array<Vector, 3>& rhs) {
+                               std::array<Vector, 3>& rhs) const {
   if (explicit_k == 0.0) {
     for (int c = 0; c < 3; ++c) apply_mass(u_old[c], rhs[c]);
     return;
   }
-  // The finest system matrix serves as scratch for M - explicit_k N(u_old) (saves a matrix
-  // of the finest level's size); it is marked stale, so solve() re-assembles it.
+  // Element by element, no matrix (fem::apply_burgers_operator).
+  fem::BurgersCoefficients bc;
+  bc.alpha = 1.0;
+  bc.beta = -explicit_k;
+  bc.lumped_mass = lumped_;
+  apply(u_old, bc, u_old, rhs);
+}
+
+void BurgersStep::apply(const std::array<Vector, 3>& conv, const fem::BurgersCoefficients& bc,
+                        const std::array<Vector, 3>& x, std::array<Vector, 3>& y) const {
   const int top = fem_->num_levels() - 1;
-  const std::array<const Vector*, 3> conv =
-      convection_ ? std::array<const Vector*, 3>{&u_old[0], &u_old[1], &u_old[2]}
+  const std::array<const Vector*, 3> w =
+      convection_ ? std::array<const Vector*, 3>{&conv[0], &conv[1], &conv[2]}
                   : zero_u_.pointers(top);
-  linalg::CsrMatrix& scratch = *a_[static_cast<std::size_t>(top)];
-  assemble(top, conv, 1.0, -explicit_k, scratch);
-  a_beta_[static_cast<std::size_t>(top)] = std::nan("");
-  numeric_ready_ = false;
-  for (int c = 0; c < 3; ++c) scratch.apply(u_old[c], rhs[c]);
+  fem::apply_burgers_operator(fem_->level(top).structure, w, conv_, bc, {&x[0], &x[1], &x[2]},
+                              {&y[0], &y[1], &y[2]});
 }
 
 void BurgersStep::add_mass_times(const std::array<Vector, 3>& f, double w,
@@ -108,20 +113,49 @@ void BurgersStep::add_mass_times(const std::array<Vector, 3>& f, double w,
 }
 
 void BurgersStep::apply_operator(const std::array<Vector, 3>& u, std::array<Vector, 3>& y) const {
-  const int top = fem_->num_levels() - 1;
-  const std::array<const Vector*, 3> conv =
-      convection_ ? std::array<const Vector*, 3>{&u[0], &u[1], &u[2]} : zero_u_.pointers(top);
-  assemble(top, conv, 0.0, 1.0, work_);  // allocated on first use (pattern of the level)
-  for (int c = 0; c < 3; ++c) work_.apply(u[c], y[c]);
+  fem::BurgersCoefficients bc;
+  bc.alpha = 0.0;
+  bc.beta = 1.0;
+  bc.lumped_mass = lumped_;
+  apply(u, bc, u, y);
+}
+
+double BurgersStep::defect(const std::array<Vector, 3>& u, const std::array<Vector, 3>& rhs) {
+  const linalg::CsrMatrix& a = *a_.back();
+  const linalg::Filter& filter = *fem_->finest().dirichlet_filter;
+  double norm_sq = 0.0;
+  for (int c = 0; c < 3; ++c) {
+    linalg::copy(rhs[c], d_[c]);
+    a.apply(u[c], d_[c], -1.0, 1.0);
+    filter.filter_def(d_[c]);
+    const double n = linalg::norm2(d_[c]);
+    norm_sq += n * n;
+  }
+  return std::sqrt(norm_sq);
+}
+
+bool BurgersStep::correct(std::array<Vector, 3>& u, double damping, SubStepReport& rep,
+                          double& final_sq) {
+  if (!numeric_ready_) {  // ILU factors, coarse LU
+    solver_->init_numeric();
+    numeric_ready_ = true;
+  }
+  for (int c = 0; c < 3; ++c) {
+    const solvers::SolveReport r = solver_->apply(c_, d_[c]);
+    rep.momentum_iterations += r.iterations;
+    rep.momentum_ok = rep.momentum_ok && r.ok();
+    final_sq += r.final_residual * r.final_residual;
+    // A diverged solve (NaN, or a defect grown by divergence_factor) gives no usable
+    // correction: keep u finite, stop and report the failure.
+    if (r.status == solvers::SolveStatus::diverged) return false;
+    linalg::axpy(damping, c_, u[c]);
+  }
+  return true;
 }
 
 void BurgersStep::solve(std::array<Vector, 3>& u, const std::array<Vector, 3>& rhs,
                         double implicit_k, SubStepReport& rep, FluidTimings& timings) {
   const int top = fem_->num_levels() - 1;
-  const linalg::Filter& filter = *fem_->finest().dirichlet_filter;
-  const auto must_assemble = [&](int l) {
-    return convection_ || a_beta_[static_cast<std::size_t>(l)] != implicit_k;
-  };
   rep.nonlinear_iterations = 0;
   rep.nonlinear_converged = false;
   rep.momentum_iterations = 0;
@@ -130,16 +164,8 @@ void BurgersStep::solve(std::array<Vector, 3>& u, const std::array<Vector, 3>& r
   for (int it = 0;; ++it) {
     // Finest-level matrix and the defect d = rhs - A(u) u (zero at Dirichlet rows).
     auto t0 = core::now();
-    if (must_assemble(top)) assemble_system(top, implicit_k);
-    double norm_sq = 0.0;
-    for (int c = 0; c < 3; ++c) {
-      linalg::copy(rhs[c], d_[c]);
-      a_[static_cast<std::size_t>(top)]->apply(u[c], d_[c], -1.0, 1.0);
-      filter.filter_def(d_[c]);
-      const double n = linalg::norm2(d_[c]);
-      norm_sq += n * n;
-    }
-    const double norm = std::sqrt(norm_sq);
+    if (must_assemble(top, implicit_k)) assemble_system(top, implicit_k);
+    const double norm = defect(u, rhs);
     if (it == 0) rep.nonlinear_initial = norm;
     rep.nonlinear_final = norm;
     if (!std::isfinite(norm)) {
@@ -158,33 +184,45 @@ void BurgersStep::solve(std::array<Vector, 3>& u, const std::array<Vector, 3>& r
     }
     // Coarse levels with the restricted velocity, then the multigrid's numeric set-up (ILU
     // factors, coarse LU; timed as part of the momentum solve).
-    const bool setup = !numeric_ready_;
-    if (setup) {
+    if (!numeric_ready_) {
       if (convection_) conv_u_.update(u);
       for (int l = 0; l < top; ++l)
-        if (must_assemble(l)) assemble_system(l, implicit_k);
+        if (must_assemble(l, implicit_k)) assemble_system(l, implicit_k);
     }
     timings.assembly += core::seconds_since(t0);
 
     t0 = core::now();
-    if (setup) {
-      solver_->init_numeric();
-      numeric_ready_ = true;
-    }
-    bool diverged = false;
-    for (int c = 0; c < 3 && !diverged; ++c) {
-      const solvers::SolveReport r = solver_->apply(c_, d_[c]);
-      rep.momentum_iterations += r.iterations;
-      rep.momentum_ok = rep.momentum_ok && r.ok();
-      // A diverged solve (NaN, or a defect grown by divergence_factor) gives no usable
-      // correction: keep u finite, stop the iteration and report the failure.
-      diverged = r.status == solvers::SolveStatus::diverged;
-      if (!diverged) linalg::axpy(control_.damping, c_, u[c]);
-    }
+    double final_sq = 0.0;
+    const bool ok = correct(u, control_.damping, rep, final_sq);
     ++rep.nonlinear_iterations;
     timings.momentum += core::seconds_since(t0);
-    if (diverged) break;
+    if (!ok) break;
   }
+}
+
+void BurgersStep::solve_linear(std::array<Vector, 3>& u, const std::array<Vector, 3>& rhs,
+                               const std::array<Vector, 3>& w, double implicit_k,
+                               SubStepReport& rep, FluidTimings& timings) {
+  rep.nonlinear_iterations = 1;
+  rep.momentum_iterations = 0;
+  rep.momentum_ok = true;
+  auto t0 = core::now();
+  if (convection_) conv_u_.update(w);
+  for (int l = 0; l < fem_->num_levels(); ++l)
+    if (must_assemble(l, implicit_k)) assemble_system(l, implicit_k);
+  rep.nonlinear_initial = defect(u, rhs);
+  timings.assembly += core::seconds_since(t0);
+  if (!std::isfinite(rep.nonlinear_initial)) {
+    rep.nonlinear_final = rep.nonlinear_initial;
+    rep.nonlinear_converged = false;
+    return;
+  }
+  t0 = core::now();
+  double final_sq = 0.0;
+  const bool ok = correct(u, 1.0, rep, final_sq);
+  rep.nonlinear_final = std::sqrt(final_sq);  // a diverged component's residual included
+  rep.nonlinear_converged = ok && rep.momentum_ok;
+  timings.momentum += core::seconds_since(t0);
 }
 
 }  // namespace tumble::fluid

@@ -14,7 +14,10 @@
 /// level's Dirichlet filter, then the multigrid's init_numeric(). The three components share
 /// the matrix. Patterns are built and matrix objects created once (the multigrid keeps
 /// shared_ptrs to them). Stokes (no convection): A depends only on theta_1 K and is assembled
-/// only when that changes.
+/// only when that changes. Linearisation::extrapolated (solve_linear): one linear solve with
+/// A(w) for a given convecting velocity w, no nonlinear loop. The explicit part of the
+/// right-hand side and apply_operator() run element by element without a matrix
+/// (fem::apply_burgers_operator).
 #pragma once
 
 #include <array>
@@ -38,7 +41,7 @@ class BurgersStep {
 
   /// rhs[c] = [M - explicit_k N(u_old)] u_old[c] (explicit_k = 0: M u_old).
   void explicit_rhs(const std::array<Vector, 3>& u_old, double explicit_k,
-                    std::array<Vector, 3>& rhs);
+                    std::array<Vector, 3>& rhs) const;
   /// rhs[c] += w M f[c] (the mass form of a load given by its Q1~ interpolant).
   void add_mass_times(const std::array<Vector, 3>& f, double w, std::array<Vector, 3>& rhs);
   /// Defect correction for [M + implicit_k N(u)] u = rhs; u holds the Dirichlet values on
@@ -53,6 +56,14 @@ class BurgersStep {
 
   void solve(std::array<Vector, 3>& u, const std::array<Vector, 3>& rhs, double implicit_k,
              SubStepReport& rep, FluidTimings& timings);
+  /// One linear solve of [M + implicit_k N(w)] u = rhs (Linearisation::extrapolated): A(w)
+  /// assembled on every level, d = rhs - A(w) u, A(w) c = d per component by the momentum
+  /// solver, u += c. w must hold the Dirichlet values (as u). rep: one nonlinear iteration,
+  /// converged when every component solve is ok(); nonlinear_initial = ||d||, nonlinear_final
+  /// = the Euclidean sum of the solvers' final residuals.
+  void solve_linear(std::array<Vector, 3>& u, const std::array<Vector, 3>& rhs,
+                    const std::array<Vector, 3>& w, double implicit_k, SubStepReport& rep,
+                    FluidTimings& timings);
 
   /// y[c] = N(u) u[c] = nu L u[c] + K(u) u[c] (no filtering; for the momentum residual).
   void apply_operator(const std::array<Vector, 3>& u, std::array<Vector, 3>& y) const;
@@ -73,6 +84,18 @@ class BurgersStep {
   void assemble(int l, const std::array<const Vector*, 3>& conv, double alpha, double beta,
                 linalg::CsrMatrix& a) const;
   void assemble_system(int l, double implicit_k);
+  /// y[c] = (alpha M + beta N(conv)) x[c] on the finest level, without a matrix.
+  void apply(const std::array<Vector, 3>& conv, const fem::BurgersCoefficients& bc,
+             const std::array<Vector, 3>& x, std::array<Vector, 3>& y) const;
+  bool must_assemble(int l, double implicit_k) const {
+    return convection_ || a_beta_[static_cast<std::size_t>(l)] != implicit_k;
+  }
+  /// d_[c] = rhs[c] - A_top u[c], filtered; returns the Euclidean norm over the components.
+  double defect(const std::array<Vector, 3>& u, const std::array<Vector, 3>& rhs);
+  /// A c = d_[c] per component (the numeric set-up first if needed), u[c] += damping c.
+  /// Adds the cycles and the final residuals' squares; false if a solve diverged (u is then
+  /// left without that correction).
+  bool correct(std::array<Vector, 3>& u, double damping, SubStepReport& rep, double& final_sq);
 
   const mesh::MeshHierarchy* mesh_;
   const fem::FemHierarchy* fem_;
@@ -84,11 +107,10 @@ class BurgersStep {
   std::vector<std::shared_ptr<linalg::CsrMatrix>> a_;  ///< A on every level (unit rows)
   std::vector<double> a_beta_;  ///< implicit_k of the assembled A per level (Stokes cache)
   std::shared_ptr<solvers::Solver> solver_;
-  bool numeric_ready_ = false;      ///< solver_->init_numeric() done for the current matrices
-  LevelVelocity conv_u_;            ///< convecting velocity per level
-  LevelVelocity zero_u_;            ///< zero field (Stokes)
-  linalg::CsrMatrix mass_;          ///< consistent M on the finest level (unless lumped)
-  mutable linalg::CsrMatrix work_;  ///< N(u) of apply_operator() (allocated on first use)
+  bool numeric_ready_ = false;  ///< solver_->init_numeric() done for the current matrices
+  LevelVelocity conv_u_;        ///< convecting velocity per level
+  LevelVelocity zero_u_;        ///< zero field (Stokes)
+  linalg::CsrMatrix mass_;      ///< consistent M on the finest level (unless lumped)
   std::array<Vector, 3> d_;
   Vector c_, tmp_;
 };

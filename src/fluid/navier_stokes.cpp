@@ -131,10 +131,16 @@ struct NavierStokes::Impl {
   // Extra Dirichlet faces of the finest level (set_constraints) and their values.
   std::vector<mesh::Index> extra_faces;
   std::array<std::vector<double>, 3> extra_values;
-  void impose_constraints();
+  void impose_constraints(std::array<Vector, 3>& v);
+
+  // Linearisation::extrapolated: the convecting velocity of the current sub-step.
+  std::array<Vector, 3> u_conv;
+  /// u_conv = u + r (u - older) (older null: u), r = (t_new - t) / (t - t_older); sub_step()
+  /// then imposes the boundary data and constraints of t_new on it.
+  void extrapolate(const std::array<Vector, 3>* older, double r);
 
   // Work: right-hand side, Q1~ interpolants of the body force at f_time[0], f_time[1].
-  std::array<Vector, 3> rhs, tmp;
+  std::array<Vector, 3> rhs;
   std::array<std::array<Vector, 3>, 2> f;
   std::array<double, 2> f_time{std::nan(""), std::nan("")};
 
@@ -177,18 +183,33 @@ NavierStokes::Impl::Impl(const mesh::MeshHierarchy& m, FluidSetup s)
   for (int c = 0; c < 3; ++c) {
     u[c].assign(nf, 0.0);
     rhs[c].assign(nf, 0.0);
-    tmp[c].assign(nf, 0.0);
+    if (setup.nonlinear.method == Linearisation::extrapolated) u_conv[c].assign(nf, 0.0);
   }
   p.assign(static_cast<std::size_t>(m.finest().num_elements()), 0.0);
   bc.bind(fem.finest().dirichlet_faces, 0.0);
   bc.impose(u);
 }
 
-void NavierStokes::Impl::impose_constraints() {
+void NavierStokes::Impl::impose_constraints(std::array<Vector, 3>& v) {
   for (int c = 0; c < 3; ++c) {
-    const std::vector<double>& v = extra_values[static_cast<std::size_t>(c)];
-    double* uc = u[static_cast<std::size_t>(c)].data();
-    for (std::size_t k = 0; k < extra_faces.size(); ++k) uc[extra_faces[k]] = v[k];
+    const std::vector<double>& values = extra_values[static_cast<std::size_t>(c)];
+    double* vc = v[static_cast<std::size_t>(c)].data();
+    for (std::size_t k = 0; k < extra_faces.size(); ++k) vc[extra_faces[k]] = values[k];
+  }
+}
+
+void NavierStokes::Impl::extrapolate(const std::array<Vector, 3>* older, double r) {
+  for (int c = 0; c < 3; ++c) {
+    if (older == nullptr) {
+      linalg::copy(u[c], u_conv[c]);
+      continue;
+    }
+    const auto n = static_cast<std::ptrdiff_t>(u[c].size());
+    const double* uc = u[c].data();
+    const double* oc = (*older)[c].data();
+    double* wc = u_conv[c].data();
+#pragma omp parallel for schedule(static) if (n >= fem::kParallelMin)
+    for (std::ptrdiff_t i = 0; i < n; ++i) wc[i] = uc[i] + r * (uc[i] - oc[i]);
   }
 }
 
@@ -214,21 +235,27 @@ void NavierStokes::Impl::sub_step(const SubStep& s, double dt, double t_new, Sub
     if (k_expl != 0.0) burgers.add_mass_times(force_at(t_old, 0), k_expl, rhs);
     burgers.add_mass_times(force_at(t_new, 1), k_impl, rhs);
   }
-  for (int c = 0; c < 3; ++c) {
-    top.gradient[c].apply(p, tmp[c]);
-    linalg::axpy(-k, tmp[c], rhs[c]);
-  }
+  for (int c = 0; c < 3; ++c) top.gradient[c].apply(p, rhs[c], -k, 1.0);
   timings.assembly += core::seconds_since(t0);
 
-  // Boundary data at the new time, imposed on the initial guess u_old.
+  // Boundary data at the new time, imposed on the initial guess u_old (and on the
+  // extrapolated convecting velocity, step()).
   t0 = core::now();
   bc.update(t_new);
   bc.impose(u);
-  impose_constraints();
+  impose_constraints(u);
+  const bool linear = setup.nonlinear.method == Linearisation::extrapolated;
+  if (linear) {
+    bc.impose(u_conv);
+    impose_constraints(u_conv);
+  }
   timings.update += core::seconds_since(t0);
 
-  // 1. Burgers step (defect correction, multigrid per component).
-  burgers.solve(u, rhs, k_impl, rep, timings);
+  // 1. Burgers step (defect correction or one linear solve, multigrid per component).
+  if (linear)
+    burgers.solve_linear(u, rhs, u_conv, k_impl, rep, timings);
+  else
+    burgers.solve(u, rhs, k_impl, rep, timings);
 
   // 2. Pressure Poisson, 3. update of u and p.
   t0 = core::now();
@@ -288,12 +315,25 @@ StepReport NavierStokes::step(double dt, std::optional<double> t_end) {
                     *t_end, s.t, dt));
   StepReport rep;
   rep.dt = dt;
-  for (int c = 0; c < 3; ++c) linalg::copy(s.u[c], s.u_prev[c]);
+  const bool linear = s.setup.nonlinear.method == Linearisation::extrapolated;
+  const double t_start = s.t;
+  if (!linear) {
+    for (int c = 0; c < 3; ++c) linalg::copy(s.u[c], s.u_prev[c]);
+  }
   for (std::size_t i = 0; i < s.scheme.size(); ++i) {
     const SubStep& sub = s.scheme[i];
     const bool last = i + 1 == s.scheme.size();
+    const double t_new = last && t_end ? *t_end : s.t + sub.fraction * dt;
+    if (linear && i == 0) {
+      // From the previous macro step's start (u_prev until it becomes this step's start).
+      const double r = s.last_dt > 0.0 ? (t_new - s.t) / s.last_dt : 0.0;
+      s.extrapolate(s.last_dt > 0.0 ? &s.u_prev : nullptr, r);
+      for (int c = 0; c < 3; ++c) linalg::copy(s.u[c], s.u_prev[c]);
+    } else if (linear) {
+      s.extrapolate(&s.u_prev, (t_new - s.t) / (s.t - t_start));  // from this step's start
+    }
     rep.sub_steps.emplace_back();
-    s.sub_step(sub, dt, last && t_end ? *t_end : s.t + sub.fraction * dt, rep.sub_steps.back());
+    s.sub_step(sub, dt, t_new, rep.sub_steps.back());
   }
   s.last_dt = dt;
   ++s.steps;

@@ -5,7 +5,8 @@
 ///   1. Burgers step: [M + implicit K N(u~)] u~ = rhs - fraction K B p^n, N(u) = nu L + K(u)
 ///      (convection with the stabilisation of FluidSetup::convection), Dirichlet rows for the
 ///      boundary data; the nonlinearity by fixed-point defect correction (tolerance and
-///      iteration limit of NonlinearControl), every linear solve by geometric multigrid on the
+///      iteration limit of NonlinearControl) or linearised about an extrapolated velocity
+///      (Linearisation::extrapolated), every linear solve by geometric multigrid on the
 ///      hierarchy with the operator re-assembled on every level (the convecting velocity
 ///      restricted level by level), the three velocity components sharing one matrix;
 ///   2. pressure Poisson (B^T M_L^-1 B) q = (1 / (fraction K)) B^T u~ by MG-preconditioned CG
@@ -27,14 +28,16 @@
 #include "fem/fem_hierarchy.hpp"
 #include "fluid/boundary_conditions.hpp"
 #include "fluid/face_constraints.hpp"
+#include "fluid/linearisation.hpp"
 #include "fluid/time_scheme.hpp"
 #include "mesh/mesh_hierarchy.hpp"
 #include "solvers/solver_factory.hpp"
 
 namespace tumble::fluid {
 
-/// Fixed-point (defect correction) iteration of the Burgers step.
+/// Nonlinear iteration of the Burgers step.
 struct NonlinearControl {
+  Linearisation method = Linearisation::defect_correction;
   double rel_tol = 1e-5;   ///< ||defect|| <= rel_tol * ||initial defect||
   double abs_tol = 1e-12;  ///< or ||defect|| <= abs_tol (Euclidean over the three components)
   int max_iter = 10;       ///< more iterations without convergence: the sub-step reports it

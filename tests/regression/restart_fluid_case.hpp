@@ -14,6 +14,10 @@ namespace restart_fluid_test {
 inline const std::string kFixedStep = "dt = 0.05";
 /// Crank-Nicolson with a CFL limit that makes the steps vary (0.03 s and less).
 inline const std::string kCfl = "dt = 0.05\nscheme = \"crank_nicolson\"\ncfl = 0.03";
+/// The CFL steps with the linearisation about the extrapolated velocity, which reads the
+/// previous step's start and size from the state (fluid::Linearisation::extrapolated).
+inline const std::string kCflExtrapolated =
+    kCfl + "\n\n[fluid.nonlinear]\nmethod = \"extrapolated\"";
 
 inline std::string case_text(double t_end, const std::string& time = kFixedStep,
                              const std::string& output =

@@ -188,8 +188,11 @@ class RestartFluidRun : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(RestartFluidRun, StoppedRunContinuesToTheStraightRunsFiles) {
   const std::string time = GetParam();
-  const bool cfl = time == restart_fluid_test::kCfl;
-  const fs::path dir = fresh_dir(cfl ? "run_cfl" : "run_fixed");
+  const bool cfl = time != restart_fluid_test::kFixedStep;
+  const bool extrapolated = time == restart_fluid_test::kCflExtrapolated;
+  const fs::path dir = fresh_dir(extrapolated ? "run_cfl_extrapolated"
+                                 : cfl        ? "run_cfl"
+                                              : "run_fixed");
   const fs::path straight = dir / "straight", out = dir / "out";
   ASSERT_EQ(run(case_params(0.6, time, 0.1), straight), 0);
   ASSERT_EQ(run(case_params(0.25, time, 0.1), out), 0);
@@ -241,10 +244,13 @@ TEST_P(RestartFluidRun, StoppedRunContinuesToTheStraightRunsFiles) {
 
 INSTANTIATE_TEST_SUITE_P(Steps, RestartFluidRun,
                          ::testing::Values(restart_fluid_test::kFixedStep.c_str(),
-                                           restart_fluid_test::kCfl.c_str()),
+                                           restart_fluid_test::kCfl.c_str(),
+                                           restart_fluid_test::kCflExtrapolated.c_str()),
                          [](const ::testing::TestParamInfo<const char*>& i) {
-                           return std::string(i.param) == restart_fluid_test::kCfl ? "Cfl"
-                                                                                   : "Fixed";
+                           const std::string t = i.param;
+                           return t == restart_fluid_test::kCflExtrapolated ? "CflExtrapolated"
+                                  : t == restart_fluid_test::kCfl           ? "Cfl"
+                                                                            : "Fixed";
                          });
 
 TEST(RestartFluidRun, RestartIntoAnEmptyFolderStartsTheFilesAfresh) {

@@ -40,6 +40,12 @@
 ///     Asserted: FS and CN orders in [1.8, 2.3], BE in [0.85, 1.2] for both ratios (the
 ///     measured values, printed, are within 0.1 of 2 resp. 1 except CN's first, 2.28, where
 ///     the stiff modes still decay).
+///     - FS and CN again with Linearisation::extrapolated (one linear solve per sub-step about
+///       the velocity extrapolated linearly in time, no nonlinear loop): the extrapolation
+///       error is O(K^2) per unit time, so the order must stay 2 (same interval). Measured: FS
+///       2.08, 2.03 (the differences within 12 % of the defect correction's) at a third of its
+///       momentum solves; CN from K = 0.025, since at 0.05 its first ratio is pre-asymptotic as
+///       with the defect correction (2.30).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -104,11 +110,13 @@ double mean(const mesh::MeshLevel& m, const la::Vector& p) {
 
 /// `steps` steps of size dt from the exact state at t = 0 on hierarchy h.
 RunResult run(const mesh::MeshHierarchy& h, const ExactSolution& ex, fl::TimeScheme scheme,
-              bool lumped, double dt, int steps) {
+              bool lumped, double dt, int steps,
+              fl::Linearisation method = fl::Linearisation::defect_correction) {
   fl::FluidSetup s;
   s.viscosity = ex.nu;
   s.scheme = scheme;
   s.lumped_mass = lumped;
+  s.nonlinear.method = method;
   // Nonlinear tolerance: 1e-7 and 1e-9 give the same printed digits of every table below.
   s.nonlinear.rel_tol = 1e-7;
   s.nonlinear.abs_tol = 1e-14;
@@ -238,6 +246,7 @@ struct OrderCase {
   int refinements;  ///< 2: 8^3, 1: 4^3
   double k0;        ///< largest step; four steps halving
   double lo, hi;    ///< asserted interval of the orders
+  fl::Linearisation method = fl::Linearisation::defect_correction;
 };
 
 }  // namespace
@@ -245,20 +254,25 @@ struct OrderCase {
 TEST(EthierSteinman, TemporalOrders) {
   const ExactSolution ex{0.1};
   const double t_end = 0.5;
-  const OrderCase cases[] = {{fl::TimeScheme::fractional_step_theta, 2, 0.1, 1.8, 2.3},
-                             {fl::TimeScheme::crank_nicolson, 2, 0.05, 1.8, 2.3},
-                             {fl::TimeScheme::backward_euler, 1, 0.0125, 0.85, 1.2}};
+  const OrderCase cases[] = {
+      {fl::TimeScheme::fractional_step_theta, 2, 0.1, 1.8, 2.3},
+      {fl::TimeScheme::crank_nicolson, 2, 0.05, 1.8, 2.3},
+      {fl::TimeScheme::backward_euler, 1, 0.0125, 0.85, 1.2},
+      {fl::TimeScheme::fractional_step_theta, 2, 0.1, 1.8, 2.3, fl::Linearisation::extrapolated},
+      {fl::TimeScheme::crank_nicolson, 2, 0.025, 1.8, 2.3, fl::Linearisation::extrapolated}};
   for (const OrderCase& c : cases) {
     const mesh::MeshHierarchy h = box(c.refinements);
     const mesh::MeshLevel& m = h.finest();
-    std::printf("%s, %d^3 elements, nu = %g, T = %g: differences of successive step sizes\n",
-                fl::to_string(c.scheme), 2 << c.refinements, ex.nu, t_end);
+    std::printf("%s (%s), %d^3 elements, nu = %g, T = %g: differences of successive step sizes\n",
+                fl::to_string(c.scheme), tumble::core::to_string(c.method).data(),
+                2 << c.refinements, ex.nu, t_end);
     std::printf("  K          |u_K - u_K/2|_L2  order  |u_K - u|_L2  NL its  MG its  CG its\n");
     std::array<la::Vector, 3> prev_u;
     double prev_d = 0.0;
     for (int i = 0; i < 4; ++i) {
       const double k = c.k0 / (1 << i);
-      const RunResult r = run(h, ex, c.scheme, true, k, static_cast<int>(t_end / k + 0.5));
+      const RunResult r =
+          run(h, ex, c.scheme, true, k, static_cast<int>(t_end / k + 0.5), c.method);
       EXPECT_TRUE(r.ok) << fl::to_string(c.scheme) << " K = " << k;
       const double e = velocity_error(m, r.u, ex, t_end);
       if (i == 0) {

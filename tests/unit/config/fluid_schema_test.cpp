@@ -194,6 +194,7 @@ TEST(FluidSchema, OmittedKeysGetTheDocumentedDefaults) {
   EXPECT_FALSE(f.time.steady_tol.has_value());
   EXPECT_EQ(f.stabilisation.kind, fem::ConvectionOptions::Stabilisation::upwind);
   EXPECT_EQ(f.stabilisation.upwind_theta, 1.0);
+  EXPECT_EQ(f.nonlinear.method, fluid::Linearisation::defect_correction);
   EXPECT_EQ(f.nonlinear.rel_tol, 1e-5);
   EXPECT_EQ(f.nonlinear.abs_tol, 1e-12);
   EXPECT_EQ(f.nonlinear.max_iter, 10);
@@ -245,6 +246,17 @@ TEST(FluidSchema, StreamlineDiffusionHasItsOwnDefaults) {
   EXPECT_NE(config::effective_config_toml(q).find("form = \"skew_symmetric\""), std::string::npos);
 }
 
+TEST(FluidSchema, ExtrapolatedLinearisationReachesTheSolver) {
+  const std::string text = kMinimal + "\n[fluid.nonlinear]\nmethod = \"extrapolated\"\n";
+  const config::CaseParams p = config::parse_case(text, "lin.toml");
+  EXPECT_EQ(p.fluid->nonlinear.method, fluid::Linearisation::extrapolated);
+  const mesh::MeshHierarchy h = app::build_mesh_hierarchy(p);
+  EXPECT_EQ(app::make_fluid_case(p, h).setup.nonlinear.method, fluid::Linearisation::extrapolated);
+  // The effective configuration writes the method and none of the iteration keys it ignores.
+  const std::string eff = config::effective_config_toml(p);
+  EXPECT_NE(eff.find("method = \"extrapolated\""), std::string::npos) << eff;
+}
+
 TEST(FluidSchema, EveryKeyIsReadAndMappedOntoTheSolver) {
   const std::string path = write("full", kFull);
   const config::CaseParams p = config::load_case(path);
@@ -271,6 +283,7 @@ TEST(FluidSchema, EveryKeyIsReadAndMappedOntoTheSolver) {
   EXPECT_EQ(s.convection.upwind_theta, 0.5);
   EXPECT_EQ(s.nonlinear.max_iter, 20);
   EXPECT_EQ(s.nonlinear.damping, 0.8);
+  EXPECT_EQ(s.nonlinear.method, fluid::Linearisation::defect_correction);
   const mesh::MeshLevel& m = h.finest();
   ASSERT_EQ(s.boundaries.size(), 3u);
   EXPECT_EQ(s.boundaries[0].part, m.boundary_id("inflow"));
@@ -326,6 +339,14 @@ TEST(FluidSchema, ErrorsNameTheFileLineAndKey) {
                replace_once(kFull, "upwind_theta = 0.5", "upwind_theta = 0.5\ndelta_star = 0.2"),
                "fluid.stabilisation.delta_star", "delta_star = 0.2",
                "not used with kind = 'upwind'");
+  expect_error(
+      "iteration_key_with_extrapolation",
+      replace_once(kFull, "[fluid.nonlinear]", "[fluid.nonlinear]\nmethod = \"extrapolated\""),
+      "fluid.nonlinear.rel_tol", "rel_tol = 1e-7", "not used with method = 'extrapolated'");
+  expect_error(
+      "bad_linearisation",
+      replace_once(kFull, "[fluid.nonlinear]", "[fluid.nonlinear]\nmethod = \"extrapolate\""),
+      "fluid.nonlinear.method", "extrapolate", "did you mean 'extrapolated'");
   expect_error(
       "form_with_upwind",
       replace_once(kFull, "upwind_theta = 0.5", "upwind_theta = 0.5\nform = \"advective\""),

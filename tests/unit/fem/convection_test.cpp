@@ -548,6 +548,53 @@ TEST(ConvectionBurgers, EqualsSumOfParts) {
   }
 }
 
+TEST(ConvectionBurgers, MatrixFreeApplicationEqualsMatrix) {
+  // apply_burgers_operator (element by element, no matrix) against the assembled matrix times
+  // the same three vectors, for every stabilisation and form, consistent and lumped mass, on
+  // the quadrature path (twisted) and the exact parallelepiped path (sheared). Only the order
+  // of the sums differs: 1e-13 relative to the largest |a_ij| |x_j| row sum.
+  for (auto* map : {twisted_map, sheared_map}) {
+    const mesh::MeshLevel m = box(3, 3, 3, {0, 0, 1}, {1, 1, 2}, map);
+    const fem::LevelStructure s = fem::build_level_structure(m);
+    const Field u = interpolate(m, swirl);
+    const Field x = interpolate(m, [](const Vec3& p) {
+      return Vec3{std::cos(3 * p.x) + p.z, p.x * p.y - 0.5, std::sin(p.y + 2 * p.z)};
+    });
+    std::vector<Opt> opts = {options(Stab::none, 0.02),
+                             options(Stab::streamline_diffusion, 0.02, 0.4),
+                             options(Stab::upwind, 0.02)};
+    for (Opt::Form form : {Opt::Form::skew_symmetric, Opt::Form::divergence_corrected}) {
+      Opt o = options(Stab::streamline_diffusion, 0.02, 0.4);
+      o.form = form;
+      o.flux_parts = {0, 3};
+      opts.push_back(o);
+    }
+    for (const Opt& o : opts)
+      for (bool lumped : {false, true}) {
+        fem::BurgersCoefficients c;
+        c.alpha = 1.7;
+        c.beta = -0.3;
+        c.lumped_mass = lumped;
+        la::CsrMatrix a;
+        fem::assemble_burgers_matrix(s, ptr(u), o, c, a);
+        Field y;
+        fem::apply_burgers_operator(s, ptr(u), o, c, ptr(x), {&y[0], &y[1], &y[2]});
+        for (int comp = 0; comp < 3; ++comp) {
+          la::Vector ref;
+          a.apply(x[comp], ref);
+          double scale = 0.0;
+          for (double v : a.values()) scale = std::max(scale, std::abs(v));
+          double xmax = 0.0;
+          for (double v : x[comp]) xmax = std::max(xmax, std::abs(v));
+          ASSERT_EQ(y[comp].size(), ref.size());
+          for (std::size_t i = 0; i < ref.size(); ++i)
+            EXPECT_NEAR(y[comp][i], ref[i], 1e-13 * 11 * scale * xmax)
+                << "row " << i;  // 11 entries per row
+        }
+      }
+  }
+}
+
 TEST(ConvectionThreads, BitwiseIdenticalWithOneAndTwoThreads) {
   // Colour-by-colour assembly: every entry receives its contributions in the same order for
   // any thread count. Mapped box with 960 elements (> kParallelMin, so two threads really run).
@@ -578,6 +625,9 @@ TEST(ConvectionThreads, BitwiseIdenticalWithOneAndTwoThreads) {
         la::CsrMatrix a;
         fem::assemble_burgers_matrix(s, ptr(u), op, c, a);
         out.push_back(a.values());
+        Field y;  // the matrix-free application too
+        fem::apply_burgers_operator(s, ptr(u), op, c, ptr(u), {&y[0], &y[1], &y[2]});
+        for (const la::Vector& yc : y) out.push_back(yc);
       }
     }
     return out;
@@ -609,5 +659,15 @@ TEST(Convection, RejectsBadInput) {
   EXPECT_THROW(fem::assemble_convection(s, ptr(u), options(Stab::streamline_diffusion, 1, -1), k),
                tumble::core::Error);
   EXPECT_THROW(fem::assemble_convection(s, ptr(u), options(Stab::upwind, -0.1), k),
+               tumble::core::Error);
+  Field y = u;  // matrix-free: aliased output, missing or short input
+  const fem::BurgersCoefficients c;
+  EXPECT_THROW(fem::apply_burgers_operator(s, ptr(u), Opt{}, c, ptr(y), {&y[0], &y[1], &y[2]}),
+               tumble::core::Error);
+  Field z;
+  EXPECT_THROW(fem::apply_burgers_operator(s, ptr(u), Opt{}, c, {&u[0], &shorter, &u[2]},
+                                           {&z[0], &z[1], &z[2]}),
+               tumble::core::Error);
+  EXPECT_THROW(fem::apply_burgers_operator(s, ptr(u), Opt{}, c, ptr(u), {&z[0], nullptr, &z[2]}),
                tumble::core::Error);
 }
