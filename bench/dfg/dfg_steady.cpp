@@ -1,5 +1,5 @@
 /// DFG 3D-1Z driver (shared/reference/dfg3d.md; Schaefer & Turek 1996): the steady flow around
-/// the cylinder in the channel of mesh::make_dfg_channel (default coarse layout, 432
+/// the cylinder in the channel of mesh::make_dfg_channel (default coarse layout, 560
 /// hexahedra, refined --level times), rho = 1, nu = 1e-3, inflow
 /// u = 16 U_m y z (H - y)(H - z) / H^4 with U_m = 0.45 (Re = U D / nu = 20, U = 4 U_m / 9),
 /// no-slip walls and cylinder, do-nothing outflow. Time steps (backward Euler by default)

@@ -4,8 +4,8 @@
 # one level per process, each after waiting for a quiet machine, then one markdown table.
 #
 #   bash bench/dfg/run.sh BUILD_DIR [options]
-#     --levels "1 2 3"   refinement levels of the 432-element coarse mesh (default "1 2 3":
-#                        3,456 / 27,648 / 221,184 elements; Galerkin is unstable on level 0)
+#     --levels "1 2 3"   refinement levels of the 560-element coarse mesh (default "1 2 3":
+#                        4,480 / 35,840 / 286,720 elements; Galerkin is unstable on level 0)
 #     --threads "1"      OMP_NUM_THREADS values, each level run once per value (default 1)
 #     --scheme S         fs | be | cn (default fs, the fractional-step theta scheme)
 #     --dt DT            macro time step (default 0.25)

@@ -36,13 +36,15 @@ Layout make_layout(const DfgSpec& spec) {
   const int np = 4 * n;
   Layout lay;
 
+  // y of the block grid lines and of the square's vertical sides at the fraction f of the
+  // height: uniform below and above the cylinder's centre line, which is a grid line for even
+  // n_ring (the mesh near the cylinder is then mirror-symmetric about y = yc; see the header).
+  auto grid_y = [&](double f) { return f <= 0.5 ? 2.0 * f * yc : yc + (2.0 * f - 1.0) * (h - yc); };
+
   // --- ring: vertex (p, k), p counter-clockwise from the square's corner (x0, 0) ---
   auto ring = [np](int p, int k) { return static_cast<Index>(k * np + p % np); };
   const std::array<Point2, 4> corner = {{{x0, 0.0}, {x1, 0.0}, {x1, h}, {x0, h}}};
-  std::array<double, 5> corner_angle;
-  for (int c = 0; c < 4; ++c) corner_angle[c] = std::atan2(corner[c][1] - yc, corner[c][0] - xc);
-  corner_angle[4] = corner_angle[0] + 2.0 * std::numbers::pi;
-  const double growth = 0.5 * h / rc;  // q^M: outer/inner "radius" of the log-polar layers
+  const double growth = 0.5 * h / rc;  // q^M: outer/inner radius of the log-polar layers
   const double q = std::pow(growth, 1.0 / m);
   lay.points.resize(static_cast<std::size_t>(np) * (m + 1));
   for (int p = 0; p < np; ++p) {
@@ -50,16 +52,16 @@ Layout make_layout(const DfgSpec& spec) {
     const double t = static_cast<double>(p % n) / n;
     const Point2& a = corner[side];
     const Point2& b = corner[(side + 1) % 4];
-    const Point2 sq = {a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])};
-    const double th = corner_angle[side] + t * (corner_angle[side + 1] - corner_angle[side]);
-    const Point2 cy = {xc + rc * std::cos(th), yc + rc * std::sin(th)};
-    for (int k = 0; k <= m; ++k) {
-      const double s = (std::pow(q, k) - 1.0) / (growth - 1.0);
-      lay.points[ring(p, k)] =
-          k == 0   ? cy
-          : k == m ? sq
-                   : Point2{cy[0] + s * (sq[0] - cy[0]), cy[1] + s * (sq[1] - cy[1])};
+    Point2 sq = {a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])};
+    if (side == 1 || side == 3) sq[1] = grid_y(sq[1] / h);
+    // Uniform in angle from -135 degrees (the direction of a corner of a square centred on
+    // the cylinder): mirror-symmetric about y = yc.
+    const double th = -0.75 * std::numbers::pi + 2.0 * std::numbers::pi * p / np;
+    for (int k = 0; k < m; ++k) {
+      const double r = rc * std::pow(q, k);  // circles about the cylinder axis
+      lay.points[ring(p, k)] = {xc + r * std::cos(th), yc + r * std::sin(th)};
     }
+    lay.points[ring(p, m)] = sq;
   }
   for (int p = 0; p < np; ++p) {
     for (int k = 0; k < m; ++k)
@@ -76,7 +78,7 @@ Layout make_layout(const DfgSpec& spec) {
   };
   for (int i = 0; i < nu; ++i)
     for (int j = 0; j <= n; ++j)
-      lay.points.push_back({i == 0 ? 0.0 : x0 * i / nu, j == n ? h : h * j / n});
+      lay.points.push_back({i == 0 ? 0.0 : x0 * i / nu, j == n ? h : grid_y(double(j) / n)});
   // --- downstream block: i = 0 is the square, i = nd the outflow ---
   const Index base_dn = static_cast<Index>(lay.points.size());
   auto dn = [&](int i, int j) {
@@ -84,8 +86,8 @@ Layout make_layout(const DfgSpec& spec) {
   };
   for (int i = 1; i <= nd; ++i)
     for (int j = 0; j <= n; ++j)
-      lay.points.push_back(
-          {i == nd ? kDfgLength : x1 + (kDfgLength - x1) * i / nd, j == n ? h : h * j / n});
+      lay.points.push_back({i == nd ? kDfgLength : x1 + (kDfgLength - x1) * i / nd,
+                            j == n ? h : grid_y(double(j) / n)});
   auto block = [&](auto&& vid, int ni, Index first_part, Index last_part) {
     for (int i = 0; i < ni; ++i) {
       for (int j = 0; j < n; ++j)

@@ -1,4 +1,4 @@
-/// DFG 3D-1Z on the coarsest mesh (level 0 of mesh::make_dfg_channel, 432 hexahedra, 1,528
+/// DFG 3D-1Z on the coarsest mesh (level 0 of mesh::make_dfg_channel, 560 hexahedra, 1,944
 /// faces; cell Reynolds numbers |u| h / nu up to ~50) with the skew-symmetric convection
 /// (fem/convection.hpp, ConvectionOptions::Form): streamline diffusion with delta* = 0.1
 /// (FEATFLOW's value) and plain Galerkin reach the steady state. With the advective form both
@@ -10,13 +10,13 @@
 /// cases/dfg_3d1z/case_ci.toml: rho = 1, nu = 1e-3, U_m = 0.45 with the 1 s smooth start,
 /// fractional-step theta, dt = 0.25, do-nothing outflow.
 /// Asserted: every step's solves converge, the relative velocity change per step falls below
-/// 1e-4 within 40 s of simulated time (measured: 59 and 67 steps, t = 14.75 and 16.75 s), no
-/// backflow through the outflow (measured: min u.n = 0.126 and 0.139 m/s),
+/// 1e-4 within 40 s of simulated time, no backflow through the outflow,
 /// and c_D (volume integral) within 1 % of the level-0 values measured with nonlinear rel_tol
-/// 1e-5 and steady tolerance 1e-6 (SD 5.74272, Galerkin 5.67969). The half-width is wide
-/// against the looser tolerances used here (nonlinear rel_tol 1e-2, steady 1e-4; measured: the
-/// same six digits) and round-off, and narrow against the upwind value on
-/// the same mesh (5.44786, 5 % lower) and the level-0 -> level-1 step (+11 %), so a change of
+/// 1e-5 and steady tolerance 1e-6 (`tumble run` of case_ci.toml with these keys and the
+/// stabilisation; SD 5.64060 after 79 steps, Galerkin 5.44687 after 86). The half-width is
+/// wide against the looser tolerances used here (nonlinear rel_tol 1e-2, steady 1e-4) and
+/// round-off, and narrow against the upwind value on the same mesh (5.31998: 2.4 % below
+/// Galerkin, 5.7 % below SD) and the level-0 -> level-1 step (Galerkin +9 %), so a change of
 /// the discretisation of the convection on this mesh fails unless the values are re-measured.
 #include <gtest/gtest.h>
 
@@ -49,7 +49,7 @@ Outcome run_level0(Opt::Stabilisation kind, double delta_star) {
   mesh::GeneratedMesh g = mesh::make_dfg_channel({});
   const mesh::MeshHierarchy h(std::move(g.coarse), 0, std::move(g.projections));
   const mesh::MeshLevel& m = h.finest();
-  EXPECT_EQ(m.num_elements(), 432);
+  EXPECT_EQ(m.num_elements(), 560);
   fl::FluidSetup s;
   s.density = 1.0;
   s.viscosity = 1e-3;
@@ -91,12 +91,12 @@ TEST(Dfg3d1zCoarse, StreamlineDiffusionReachesSteadyState) {
   const Outcome o = run_level0(Opt::Stabilisation::streamline_diffusion, 0.1);
   ASSERT_TRUE(o.steady) << "no steady state after " << o.steps << " steps";
   EXPECT_GT(o.min_outflow_un, 0.0);
-  EXPECT_NEAR(o.c_d, 5.74272, 0.01 * 5.74272);
+  EXPECT_NEAR(o.c_d, 5.64060, 0.01 * 5.64060);
 }
 
 TEST(Dfg3d1zCoarse, GalerkinReachesSteadyState) {
   const Outcome o = run_level0(Opt::Stabilisation::none, 0.0);
   ASSERT_TRUE(o.steady) << "no steady state after " << o.steps << " steps";
   EXPECT_GT(o.min_outflow_un, 0.0);
-  EXPECT_NEAR(o.c_d, 5.67969, 0.01 * 5.67969);
+  EXPECT_NEAR(o.c_d, 5.44687, 0.01 * 5.44687);
 }

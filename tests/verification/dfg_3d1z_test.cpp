@@ -1,26 +1,27 @@
 /// DFG 3D-1Z (shared/reference/dfg3d.md; Schaefer & Turek 1996): steady flow at Re = 20 around
-/// the cylinder of mesh::make_dfg_channel (default layout, 432 hexahedra) refined once (3,456
-/// elements, 11,296 faces), rho = 1, nu = 1e-3, U_m = 0.45, no-slip walls and cylinder,
-/// do-nothing outflow; Galerkin convection, fractional-step theta scheme with dt = 0.25 from
-/// rest until the relative velocity change per step is below 1e-4 (nonlinear rel_tol 1e-2: a
-/// steady state is a fixed point of the step for any nonlinear tolerance, see
-/// bench/dfg/dfg_steady.cpp, which runs the same set-up per level).
+/// the cylinder of mesh::make_dfg_channel (default layout, 560 hexahedra: a ring mirror-symmetric
+/// about the cylinder's centre line, five radial layers) refined once (4,480 elements, 14,496
+/// faces), rho = 1, nu = 1e-3, U_m = 0.45, no-slip walls and cylinder, do-nothing outflow;
+/// Galerkin convection, fractional-step theta scheme with dt = 0.25 from rest until the
+/// relative velocity change per step is below 1e-4 (nonlinear rel_tol 1e-2: a steady state is
+/// a fixed point of the step for any nonlinear tolerance, see bench/dfg/dfg_steady.cpp, which
+/// runs the same set-up per level).
 /// Convergence series (bench/dfg/dfg_steady, same settings with tol 1e-5; docs/validation.md):
 ///   level  elements   c_D       c_L        dp        c_D (surface)
-///   1        3,456    6.02360  -0.016808   0.153209   5.1929
-///   2       27,648    6.20336  -0.002741   0.160065   5.7339
-///   3      221,184    6.19422   0.005856   0.166358   5.9333
+///   1        4,480    5.93623   0.005957   0.184013   5.50426
+///   2       35,840    6.14363   0.007913   0.162159   5.93177
+///   3      286,720    6.17673   0.009036   0.167516   (docs/validation.md)
 ///   reference         6.18533   0.009401   0.171007
-/// Level 1 is thus 2.6 % below the reference in c_D, its lift has the wrong sign (a resolution
-/// effect: the series moves it to +0.0059 on level 3), dp converges at first order (Q0 element
-/// values at the probe points on the cylinder surface: 0.153, 0.160, 0.166 -> ~0.172), and the
-/// surface integration (element-mean stresses, first order) lags the volume integral.
+/// Level 1 is thus 4.0 % below the reference in c_D, its lift 37 % low (the series moves it to
+/// -3.9 % on level 3), dp is 7.6 % high on level 1 and then converges from below (Q0 element
+/// values at the probe points on the cylinder surface), and the surface integration
+/// (element-mean stresses, first order) lags the volume integral.
 /// Asserted intervals: the level-1 values of the series with half-widths of 1 % (c_D, dp, the
 /// surface c_D) and 0.003 in c_L: wide against the steady-state and solver tolerances (tol
 /// 1e-4 instead of 1e-5 moves c_D by 4e-4, i.e. 0.007 %) and round-off, narrow against the
-/// level-1 discretisation error (2.6 % in c_D, 10 % in dp), so a change of the discretisation
+/// level-1 discretisation error (4.0 % in c_D, 7.6 % in dp), so a change of the discretisation
 /// that is not an improvement of the magnitude of the L1 -> L2 step fails. Also: the volume
-/// and surface c_D agree within 20 % (measured 14 %), and every step's solves converged.
+/// and surface c_D agree within 20 % (measured 7 %), and every step's solves converged.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -40,7 +41,7 @@ TEST(Dfg3d1z, CoarseLevelWithinTheSeriesInterval) {
   mesh::GeneratedMesh g = mesh::make_dfg_channel({});
   const mesh::MeshHierarchy h(std::move(g.coarse), 1, std::move(g.projections));
   const mesh::MeshLevel& m = h.finest();
-  ASSERT_EQ(m.num_elements(), 3456);
+  ASSERT_EQ(m.num_elements(), 4480);
   fl::FluidSetup s;
   s.density = 1.0;
   s.viscosity = 1e-3;
@@ -73,9 +74,9 @@ TEST(Dfg3d1z, CoarseLevelWithinTheSeriesInterval) {
   const double dp = p[0] - p[1];
   std::printf("level 1, %d steps: c_D %.6f  c_L %.6f  dp %.6f  c_D(surface) %.6f\n", steps, cd, cl,
               dp, cd_s);
-  EXPECT_NEAR(cd, 6.02360, 0.01 * 6.02360);
-  EXPECT_NEAR(cl, -0.016808, 0.003);
-  EXPECT_NEAR(dp, 0.153209, 0.01 * 0.153209);
-  EXPECT_NEAR(cd_s, 5.1929, 0.01 * 5.1929);
+  EXPECT_NEAR(cd, 5.93623, 0.01 * 5.93623);
+  EXPECT_NEAR(cl, 0.005957, 0.003);
+  EXPECT_NEAR(dp, 0.184013, 0.01 * 0.184013);
+  EXPECT_NEAR(cd_s, 5.50426, 0.01 * 5.50426);
   EXPECT_LT(std::abs(cd_s - cd), 0.2 * cd);
 }

@@ -149,7 +149,7 @@ TEST(MeshCheck, DfgExampleCountsAndSecondOrderCylinderAreaAndVolume) {
   ASSERT_EQ(levels.size(), 3u) << r.out;
   std::vector<double> cylinder, volume;
   for (int l = 0; l < 3; ++l) {
-    EXPECT_EQ(levels[l].elements, 432LL << (3 * l));  // (4 x 4 x 3 + 4 (3 + 12)) x 4
+    EXPECT_EQ(levels[l].elements, 560LL << (3 * l));  // (4 x 4 x 5 + 4 (3 + 12)) x 4
     // Planar inflow: exactly the 0.41 x 0.41 cross-section.
     EXPECT_NEAR(levels[l].parts.at("inflow").second, 0.41 * 0.41, 0.1681 * kPrinted);
     cylinder.push_back(levels[l].parts.at("cylinder").second);

@@ -390,8 +390,8 @@ TEST(MeshSchema, CoarseElementCountsAreThoseOfTheGenerators) {
   EXPECT_EQ(mesh::make_tube(ts).coarse.num_elements(), (9 + 24) * 5);
 
   m.kind = MeshKind::dfg_channel;
-  EXPECT_EQ(config::schema::coarse_element_count(m), 432);  // dfg_channel_generator.hpp
-  EXPECT_EQ(mesh::make_dfg_channel(mesh::DfgSpec{}).coarse.num_elements(), 432);
+  EXPECT_EQ(config::schema::coarse_element_count(m), 560);  // dfg_channel_generator.hpp
+  EXPECT_EQ(mesh::make_dfg_channel(mesh::DfgSpec{}).coarse.num_elements(), 560);
   m.dfg = {2, 3, 4, 5, 6};
   const mesh::DfgSpec ds{2, 3, 4, 5, 6};
   EXPECT_EQ(config::schema::coarse_element_count(m), (4 * 2 * 3 + 2 * (4 + 5)) * 6);

@@ -100,34 +100,61 @@ TEST(DfgChannelGenerator, VolumeAndCylinderAreaConvergeAtSecondOrder) {
   }
 }
 
-TEST(DfgChannelGenerator, CoarseVolumeIsThatOfTheInscribedPolygon) {
-  // The layout puts n_ring cylinder points per side of the square [0.295, 0.705] x [0, H],
-  // equally spaced in angle between the directions from the centre to the square's corners.
-  // The elements tile the channel minus the prism over the inscribed polygon, whose area is
-  // (R^2 / 2) sum sin(dtheta_i): the coarse volume must equal that to round-off.
+TEST(DfgChannelGenerator, CoarseVolumeIsThatOfTheInscribedRegularPolygon) {
+  // The layout puts 4 n_ring cylinder points equally spaced in angle around the circle, so the
+  // elements tile the channel minus the prism over the inscribed regular polygon, of area
+  // (4 n_ring / 2) R^2 sin(2 pi / (4 n_ring)): the coarse volume must equal that to round-off.
   const DfgSpec spec = small_spec();
   const GeneratedMesh g = make_dfg_channel(spec);
-  const double r = 0.5 * kD, x0 = kXc - 0.5 * kH, x1 = kXc + 0.5 * kH;
-  const double cx[5] = {x0, x1, x1, x0, x0}, cy[5] = {0, 0, kH, kH, 0};
-  double polygon = 0;
-  for (int side = 0; side < 4; ++side) {
-    double a = std::atan2(cy[side] - kYc, cx[side] - kXc);
-    double b = std::atan2(cy[side + 1] - kYc, cx[side + 1] - kXc);
-    if (b < a) b += 2 * kPi;
-    polygon += spec.n_ring * 0.5 * r * r * std::sin((b - a) / spec.n_ring);
-  }
+  const double r = 0.5 * kD;
+  const int np = 4 * spec.n_ring;
+  const double polygon = 0.5 * np * r * r * std::sin(2 * kPi / np);
   // Sum of 64 element volumes ~6e-3 each: round-off ~1e-17 each.
   EXPECT_NEAR(volume(g.coarse), kL * kH * kH - polygon * kH, 1e-15);
-  // Sanity of the formula: an 8-gon with nearly equal angles has nearly the regular 8-gon's
-  // area 4 sin(pi / 4) R^2 = 0.9003 pi R^2 (the regular one is the largest).
-  EXPECT_LE(polygon, 4 * std::sin(kPi / 4) * r * r);
-  EXPECT_GT(polygon, 0.999 * 4 * std::sin(kPi / 4) * r * r);
+}
+
+TEST(DfgChannelGenerator, RingIsMirrorSymmetricAboutTheCylinderCentreLine) {
+  // The lift of the benchmark is the small difference of the forces on the cylinder's two
+  // halves (about 0.4 % of either), so the mesh near the cylinder must not favour one half:
+  // every vertex within the last circular layer (radius R q^(M-1), q^M = 0.205 / 0.05) has its
+  // mirror image about y = 0.2, on the coarse level and after refinement (the cylinder's
+  // projection is radial, hence symmetric too). y = 0.2 is a grid line of the blocks for even
+  // n_ring.
+  DfgSpec spec;
+  spec.n_z = 1;
+  const GeneratedMesh g = make_dfg_channel(spec);
+  const MeshHierarchy h(g.coarse, 1, g.projections);
+  const double r_last =
+      0.5 * kD * std::pow(0.5 * kH / (0.5 * kD), (spec.n_radial - 1.0) / spec.n_radial);
+  for (int l = 0; l < 2; ++l) {
+    const MeshLevel& m = h.level(l);
+    int inner = 0;
+    for (const auto& x : m.vertices) {
+      if (std::hypot(x.x - kXc, x.y - kYc) > r_last * (1 + 1e-9)) continue;
+      ++inner;
+      bool found = false;
+      for (const auto& y : m.vertices)
+        if (std::abs(y.x - x.x) < 1e-12 && std::abs(y.y - (2 * kYc - x.y)) < 1e-12 &&
+            std::abs(y.z - x.z) < 1e-12) {
+          found = true;
+          break;
+        }
+      EXPECT_TRUE(found) << "level " << l << ": no mirror image of (" << x.x << ", " << x.y << ", "
+                         << x.z << ")";
+    }
+    EXPECT_GE(inner, 4 * spec.n_ring * spec.n_radial * 2);  // n_radial circles, two z planes
+  }
+  // The block grid: y = 0.2 is a vertex row at the inflow.
+  int on_line = 0;
+  for (const auto& x : g.coarse.vertices)
+    if (x.x == 0.0 && x.y == kYc) ++on_line;
+  EXPECT_EQ(on_line, 2);  // z = 0 and z = H
 }
 
 TEST(DfgChannelGenerator, DefaultSpecPartsAndQuality) {
   const GeneratedMesh g = make_dfg_channel(DfgSpec{});
   const MeshLevel& m = g.coarse;
-  EXPECT_EQ(m.num_elements(), 432);  // (4*4*3 + 4*(3+12)) * 4
+  EXPECT_EQ(m.num_elements(), 560);  // (4*4*5 + 4*(3+12)) * 4
   ASSERT_EQ(m.boundary_parts.size(), 4u);
   EXPECT_EQ(m.boundary_parts[0].name, "inflow");
   EXPECT_EQ(m.boundary_parts[1].name, "outflow");
