@@ -15,6 +15,10 @@
 #     --max-load L       wait until the 1-minute load average is below L before each run
 #                        (default 1.2; 0 = do not wait)
 #     --wait-minutes M   give up waiting after M minutes and run anyway (default 60)
+#     --case FILE        a variant of the shipped case to run instead (same mesh and sphere;
+#                        solver_variants.sh writes them); its results go to
+#                        BUILD_DIR/bench/ten_cate_e4/<FILE's name>/. The --from start is the
+#                        shared one, computed with the shipped case of its first use.
 #
 # The case is run as shipped except t_end (the window), no frames or checkpoints, and the
 # output folder. Results: BUILD_DIR/bench/ten_cate_e4/t<threads>/ (the run folder, its log)
@@ -28,6 +32,7 @@ from=0
 threads="2"
 max_load=1.2
 wait_minutes=60
+variant=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --steps) steps=$2; shift 2 ;;
@@ -35,6 +40,7 @@ while [ $# -gt 0 ]; do
     --threads) threads=$2; shift 2 ;;
     --max-load) max_load=$2; shift 2 ;;
     --wait-minutes) wait_minutes=$2; shift 2 ;;
+    --case) variant=$(cd "$(dirname "$2")" && pwd)/$(basename "$2"); shift 2 ;;
     *) echo "run.sh: unknown option '$1'" >&2; exit 2 ;;
   esac
 done
@@ -48,19 +54,27 @@ for exe in "$tumble" "$stream"; do
   [ -x "$exe" ] || { echo "run.sh: $exe not built (cmake --build $build_dir)" >&2; exit 1; }
 done
 source "$here/../wait_quiet.sh"
-out="$build_dir/bench/ten_cate_e4"
+base="$build_dir/bench/ten_cate_e4"
+shipped="$repo/cases/ten_cate_e4/case.toml"
+source_case=$shipped
+out=$base
+if [ -n "$variant" ]; then
+  [ -f "$variant" ] || { echo "run.sh: no case file $variant" >&2; exit 2; }
+  source_case=$variant
+  out="$base/$(basename "$variant" .toml)"
+fi
 mkdir -p "$out"
 
-# The shipped case with another t_end and checkpoint interval, no frames, the sphere file
-# absolute: make_case FILE T_END CHECKPOINT_INTERVAL.
-dt=$(sed -n 's/^dt = \([0-9.e-]*\).*/\1/p' "$repo/cases/ten_cate_e4/case.toml" | head -1)
+# A case (SOURCE: the shipped one or the variant) with another t_end and checkpoint interval,
+# no frames, the sphere file absolute: make_case SOURCE FILE T_END CHECKPOINT_INTERVAL.
+dt=$(sed -n 's/^dt = \([0-9.e-]*\).*/\1/p' "$source_case" | head -1)
 make_case() {
-  sed -e "s|^t_end = .*|t_end = $2|" \
+  sed -e "s|^t_end = .*|t_end = $3|" \
       -e "s|^frame_interval = .*|frame_interval = 0.0|" \
-      -e "s|^checkpoint_interval = .*|checkpoint_interval = $3|" \
+      -e "s|^checkpoint_interval = .*|checkpoint_interval = $4|" \
       -e "s|^file = \"sphere.csv\"|file = \"$repo/cases/ten_cate_e4/sphere.csv\"|" \
-      "$repo/cases/ten_cate_e4/case.toml" > "$1"
-  grep -q "^t_end = $2" "$1" || { echo "run.sh: could not set t_end in $1" >&2; exit 1; }
+      "$1" > "$2"
+  grep -q "^t_end = $3" "$2" || { echo "run.sh: could not set t_end in $2" >&2; exit 1; }
 }
 from_steps=$(python3 -c "
 n = round($from / $dt)
@@ -68,15 +82,15 @@ if n < 0 or abs(n * $dt - $from) > 1e-9: raise SystemExit('run.sh: --from must b
 print(n)") || exit 2
 t_end=$(python3 -c "print(repr(($from_steps + $steps) * $dt))")
 case_file="$out/case.toml"
-make_case "$case_file" "$t_end" 0.0
+make_case "$source_case" "$case_file" "$t_end" 0.0
 start=""
 if [ "$from_steps" -gt 0 ]; then
-  start="$out/from_$from"
+  start="$base/from_$from"
   if [ ! -f "$start/checkpoint_latest.h5" ]; then
     t_from=$(python3 -c "print(repr($from_steps * $dt))")
-    make_case "$out/case_from.toml" "$t_from" "$t_from"
+    make_case "$shipped" "$base/case_from.toml" "$t_from" "$t_from"
     echo "== computing the start at t = $t_from s once ($from_steps steps from rest) into $start"
-    "$tumble" run "$out/case_from.toml" -o "$start" --overwrite -q > "$out/from_$from.log" 2>&1
+    "$tumble" run "$base/case_from.toml" -o "$start" --overwrite -q > "$base/from_$from.log" 2>&1
   fi
 fi
 
@@ -86,7 +100,7 @@ faces=$("$tumble" check "$case_file" | sed -n 's/^ *level [0-9]*: [0-9]* element
 
 results="$out/results.md"
 {
-  echo "# ten Cate E4, 80 x 80 x 128, $steps fluid steps of $dt s from t = $from s"
+  echo "# ten Cate E4, 80 x 80 x 128, $steps fluid steps of $dt s from t = $from s${variant:+ ($(basename "$variant"))}"
   echo
   echo "Machine: $(nproc) cores, $(awk '/MemTotal/ {printf "%.1f GiB", $2 / 1048576}' /proc/meminfo); $(date -u +%Y-%m-%dT%H:%MZ); commit $(git -C "$repo" rev-parse --short HEAD 2>/dev/null || echo unknown)"
   echo
@@ -127,6 +141,9 @@ step_total = sum(phases[k] for k in step_phases)
 print(f"## {threads} thread(s)\n")
 print(f"- STREAM copy: {copy} GB/s ({threads} thread(s), measured just before the run)")
 print(f"- {per_step:.3f} s per fluid step over {steps} steps; set-up {phases.get('setup', 0):.1f} s")
+counts = re.search(r"per step ([^;]*iterations)", text)
+if counts:
+    print(f"- per step {counts.group(1)}")
 print(f"- peak resident memory {rss / 2**30:.2f} GiB = {rss / unknowns:.0f} bytes per unknown "
       f"({unknowns:,} unknowns: 3 x {faces:,} faces + {elements:,} elements)\n")
 print("| phase of the step | seconds per step | share |")
