@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib python3-numpy
   liggghts
+  time                      # /usr/bin/time: peak memory of the benchmark runs
 )
 if [ $# -gt 0 ]; then packages=("$@"); fi
 missing=()

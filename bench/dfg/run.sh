@@ -18,7 +18,8 @@
 #                        (default 1.2; 0 = do not wait)
 #     --wait-minutes M   give up waiting after M minutes and run anyway (default 60)
 #
-# Results: BUILD_DIR/bench/dfg/L<level>-t<threads>.txt (the driver's log) and results.md.
+# Results: BUILD_DIR/bench/dfg/L<level>-t<threads>.txt (the driver's log), .rss (its peak
+# resident memory, /usr/bin/time) and results.md (with the memory per unknown).
 set -euo pipefail
 
 build_dir=$(cd "${1:?usage: run.sh BUILD_DIR [options]}" && pwd)
@@ -63,8 +64,9 @@ for t in $threads; do
     echo "### dfg_steady level $l, $t thread(s) (load $load)"
     log="$out/L$l-t$t.txt"
     # A run that does not reach the tolerance exits 1; its RESULT line is still tabulated.
-    OMP_NUM_THREADS=$t "$exe" --level "$l" --scheme "$scheme" --dt "$dt" --stab "$stab" \
-      --tol "$tol" --nl-tol "$nl_tol" --every 10 2>&1 | tee "$log" || true
+    OMP_NUM_THREADS=$t /usr/bin/time -f "%M" -o "$out/L$l-t$t.rss" "$exe" --level "$l" \
+      --scheme "$scheme" --dt "$dt" --stab "$stab" --tol "$tol" --nl-tol "$nl_tol" --every 10 \
+      2>&1 | tee "$log" || true
     echo "$load" > "$out/L$l-t$t.load"
   done
 done
@@ -85,24 +87,37 @@ def result(path):
 def rel(r, k):
     return "%+.2f %%" % (100.0 * (float(r[k]) - ref[k]) / ref[k])
 
+def memory(r, path):
+    """Peak resident memory per unknown (3 velocity components per face, one pressure per
+    element): the figure issue 20 asks the benchmarks to report."""
+    if not os.path.exists(path):
+        return "?"
+    words = open(path).read().split()
+    if not words or not words[-1].isdigit():
+        return "?"
+    unknowns = 3 * int(r["faces"]) + int(r["elements"])
+    return "%.0f" % (int(words[-1]) * 1024 / unknowns)
+
 print("| level | elements | faces | threads | load | steps | converged | set-up s | "
       "steady s | s/step | c_D (vs 6.18533) | c_L (vs 0.009401) | dp (vs 0.171007) | "
-      "c_D surface |")
-print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+      "c_D surface | peak memory B per unknown |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for t in threads:
     for l in levels:
         r = result(os.path.join(out, "L%s-t%s.txt" % (l, t)))
         lp = os.path.join(out, "L%s-t%s.load" % (l, t))
         load = open(lp).read().split()[0] if os.path.exists(lp) else "?"
         if r is None:
-            print("| %s | - | - | %s | %s | no result | | | | | | | | |" % (l, t, load))
+            print("| %s | - | - | %s | %s | no result | | | | | | | | | |" % (l, t, load))
             continue
         steps = int(r["steps"])
         print("| %s | %s | %s | %s | %s | %d | %s | %s | %s | %.3g | %s (%s) | %s (%s) | %s (%s) "
-              "| %s |" % (l, r["elements"], r["faces"], t, load, steps,
-                          "yes" if r["converged"] == "1" else "no", r["setup_s"], r["steady_s"],
-                          float(r["steady_s"]) / max(steps, 1), r["cD"], rel(r, "cD"), r["cL"],
-                          rel(r, "cL"), r["dp"], rel(r, "dp"), r["cD_surf"]))
+              "| %s | %s |" % (l, r["elements"], r["faces"], t, load, steps,
+                               "yes" if r["converged"] == "1" else "no", r["setup_s"],
+                               r["steady_s"], float(r["steady_s"]) / max(steps, 1), r["cD"],
+                               rel(r, "cD"), r["cL"], rel(r, "cL"), r["dp"], rel(r, "dp"),
+                               r["cD_surf"],
+                               memory(r, os.path.join(out, "L%s-t%s.rss" % (l, t)))))
 PYEOF
 echo "results: $out/results.md"
 cat "$out/results.md"
