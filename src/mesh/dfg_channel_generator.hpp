@@ -13,8 +13,10 @@
 ///     block [0.705, 2.5] x [0, 0.41] of n_downstream x n_ring elements, uniform in x; in y (and
 ///     on the square's vertical sides) uniform below and above y = 0.2, which is a grid line for
 ///     even n_ring.
-/// So the mesh is mirror-symmetric about the cylinder's centre line y = 0.2 up to the channel
-/// walls. That matters for the lift, the small difference of the forces on the two halves: an
+/// So the mesh near the cylinder (the circular layers) is mirror-symmetric about the cylinder's
+/// centre line y = 0.2, and the rest of the grid has that line as a grid line (the spacing
+/// differs by 5 % above and below, as the walls do). That matters for the lift, the small
+/// difference of the forces on the two halves: an
 /// earlier layout spread the ring towards the square, which is centred on y = 0.205, so the
 /// bottom and top quarters differed by 3 % in angle and 7 % in the first layer's thickness,
 /// and c_L came out 38 % low on level 3 (docs/validation.md, "DFG 3D-1Z").
