@@ -7,6 +7,7 @@
 #include "core/timer.hpp"
 #include "fem/convection.hpp"
 #include "fem/q1t_assembly.hpp"
+#include "linalg/components.hpp"
 #include "linalg/vector_ops.hpp"
 
 namespace tumble::fluid {
@@ -20,14 +21,14 @@ BurgersStep::BurgersStep(const mesh::MeshHierarchy& mesh, const fem::FemHierarch
       lumped_(setup.lumped_mass),
       control_(setup.nonlinear),
       conv_u_(mesh),
-      zero_u_(mesh) {
+      zero_u_(std::make_unique<LevelVelocity>(mesh)) {
   conv_.viscosity = setup.viscosity / setup.density;
   // The flux term of the skew-symmetric convection lives on the do-nothing outflow parts.
   conv_.flux_parts.clear();
   for (const VelocityBoundary& b : setup.boundaries)
     if (b.kind == VelocityBoundary::Kind::outflow) conv_.flux_parts.push_back(b.part);
   if (!convection_) conv_.kind = fem::ConvectionOptions::Stabilisation::none;
-  zero_u_.set_zero();
+  zero_u_->set_zero();
   const int nl = fem.num_levels();
   const fem::FemLevel& top = fem.finest();
   if (!lumped_) fem::assemble_mass(top.structure, mass_);
@@ -38,7 +39,7 @@ BurgersStep::BurgersStep(const mesh::MeshHierarchy& mesh, const fem::FemHierarch
   std::vector<solvers::LevelSystem> levels;
   for (int l = 0; l < nl; ++l) {
     a_.push_back(std::make_shared<linalg::CsrMatrix>());
-    assemble(l, zero_u_.pointers(l), 1.0, 1.0, *a_.back());
+    assemble(l, zero_u_->pointers(l), 1.0, 1.0, *a_.back());
     fem.level(l).dirichlet_filter->filter_mat(*a_.back());
     levels.push_back({a_.back(), fem.level(l).dirichlet_filter, fem.level(l).q1t_prolongation});
   }
@@ -46,9 +47,10 @@ BurgersStep::BurgersStep(const mesh::MeshHierarchy& mesh, const fem::FemHierarch
   solver_ = solvers::build_solver(setup.momentum_solver, levels);
   solver_->init_symbolic();
   const auto nf = static_cast<std::size_t>(top.mesh().num_faces());
-  for (auto& d : d_) d.assign(nf, 0.0);
-  c_.assign(nf, 0.0);
-  tmp_.assign(nf, 0.0);
+  d_.assign(3 * nf, 0.0);
+  c_.assign(3 * nf, 0.0);
+  if (!lumped_) tmp_.assign(nf, 0.0);
+  if (convection_) zero_u_.reset();  // 3 vectors on every level, no longer needed
 }
 
 void BurgersStep::assemble(int l, const std::array<const Vector*, 3>& conv, double alpha,
@@ -61,7 +63,7 @@ void BurgersStep::assemble(int l, const std::array<const Vector*, 3>& conv, doub
 }
 
 void BurgersStep::assemble_system(int l, double implicit_k) {
-  const auto conv = convection_ ? conv_u_.pointers(l) : zero_u_.pointers(l);
+  const auto conv = convection_ ? conv_u_.pointers(l) : zero_u_->pointers(l);
   assemble(l, conv, 1.0, implicit_k, *a_[static_cast<std::size_t>(l)]);
   fem_->level(l).dirichlet_filter->filter_mat(*a_[static_cast<std::size_t>(l)]);
   a_beta_[static_cast<std::size_t>(l)] = implicit_k;
@@ -99,16 +101,27 @@ void BurgersStep::apply(const std::array<Vector, 3>& conv, const fem::BurgersCoe
   const int top = fem_->num_levels() - 1;
   const std::array<const Vector*, 3> w =
       convection_ ? std::array<const Vector*, 3>{&conv[0], &conv[1], &conv[2]}
-                  : zero_u_.pointers(top);
+                  : zero_u_->pointers(top);
   fem::apply_burgers_operator(fem_->level(top).structure, w, conv_, bc, {&x[0], &x[1], &x[2]},
                               {&y[0], &y[1], &y[2]});
 }
 
 void BurgersStep::add_mass_times(const std::array<Vector, 3>& f, double w,
                                  std::array<Vector, 3>& rhs) {
+  if (!lumped_) {
+    for (int c = 0; c < 3; ++c) {
+      apply_mass(f[c], tmp_);
+      linalg::axpy(w, tmp_, rhs[c]);
+    }
+    return;
+  }
+  const Vector& ml = fem_->finest().lumped_mass;
+  const auto n = static_cast<std::ptrdiff_t>(ml.size());
   for (int c = 0; c < 3; ++c) {
-    apply_mass(f[c], tmp_);
-    linalg::axpy(w, tmp_, rhs[c]);
+    const double* fc = f[c].data();
+    double* rc = rhs[c].data();
+#pragma omp parallel for schedule(static) if (n >= fem::kParallelMin)
+    for (std::ptrdiff_t i = 0; i < n; ++i) rc[i] += w * (ml[i] * fc[i]);
   }
 }
 
@@ -123,15 +136,13 @@ void BurgersStep::apply_operator(const std::array<Vector, 3>& u, std::array<Vect
 double BurgersStep::defect(const std::array<Vector, 3>& u, const std::array<Vector, 3>& rhs) {
   const linalg::CsrMatrix& a = *a_.back();
   const linalg::Filter& filter = *fem_->finest().dirichlet_filter;
-  double norm_sq = 0.0;
-  for (int c = 0; c < 3; ++c) {
-    linalg::copy(rhs[c], d_[c]);
-    a.apply(u[c], d_[c], -1.0, 1.0);
-    filter.filter_def(d_[c]);
-    const double n = linalg::norm2(d_[c]);
-    norm_sq += n * n;
-  }
-  return std::sqrt(norm_sq);
+  linalg::interleave(3, {&rhs[0], &rhs[1], &rhs[2]}, d_);
+  linalg::interleave(3, {&u[0], &u[1], &u[2]}, c_);  // c_ is free until correct()
+  a.apply_multi(3, c_, d_, -1.0, 1.0);
+  filter.filter_def_multi(3, d_);
+  double n[3];
+  linalg::component_norms(3, d_, n);
+  return std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
 }
 
 bool BurgersStep::correct(std::array<Vector, 3>& u, double damping, SubStepReport& rep,
@@ -140,16 +151,21 @@ bool BurgersStep::correct(std::array<Vector, 3>& u, double damping, SubStepRepor
     solver_->init_numeric();
     numeric_ready_ = true;
   }
+  // The three components in one solve: the momentum multigrid reads each matrix once for all
+  // of them, and each component gets the correction of a solve on its own.
+  solvers::SolveReport r[3];
+  solver_->apply_multi(3, c_, d_, r);
+  bool diverged = false;
   for (int c = 0; c < 3; ++c) {
-    const solvers::SolveReport r = solver_->apply(c_, d_[c]);
-    rep.momentum_iterations += r.iterations;
-    rep.momentum_ok = rep.momentum_ok && r.ok();
-    final_sq += r.final_residual * r.final_residual;
-    // A diverged solve (NaN, or a defect grown by divergence_factor) gives no usable
-    // correction: keep u finite, stop and report the failure.
-    if (r.status == solvers::SolveStatus::diverged) return false;
-    linalg::axpy(damping, c_, u[c]);
+    rep.momentum_iterations += r[c].iterations;
+    rep.momentum_ok = rep.momentum_ok && r[c].ok();
+    final_sq += r[c].final_residual * r[c].final_residual;
+    diverged = diverged || r[c].status == solvers::SolveStatus::diverged;
   }
+  // A diverged solve (NaN, or a defect grown by divergence_factor) gives no usable
+  // correction: keep u finite, stop and report the failure.
+  if (diverged) return false;
+  linalg::axpy_deinterleaved(3, damping, c_, {&u[0], &u[1], &u[2]});
   return true;
 }
 

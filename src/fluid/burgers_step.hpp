@@ -15,7 +15,8 @@
 /// the matrix. Patterns are built and matrix objects created once (the multigrid keeps
 /// shared_ptrs to them). Stokes (no convection): A depends only on theta_1 K and is assembled
 /// only when that changes. Linearisation::extrapolated (solve_linear): one linear solve with
-/// A(w) for a given convecting velocity w, no nonlinear loop. The explicit part of the
+/// A(w) for a given convecting velocity w, no nonlinear loop. The three components are solved
+/// in one Solver::apply_multi (one pass over each matrix for all of them). The explicit part of the
 /// right-hand side and apply_operator() run element by element without a matrix
 /// (fem::apply_burgers_operator).
 #pragma once
@@ -90,11 +91,12 @@ class BurgersStep {
   bool must_assemble(int l, double implicit_k) const {
     return convection_ || a_beta_[static_cast<std::size_t>(l)] != implicit_k;
   }
-  /// d_[c] = rhs[c] - A_top u[c], filtered; returns the Euclidean norm over the components.
+  /// d_ = rhs - A_top u per component (interleaved), filtered; returns the Euclidean norm over
+  /// the components.
   double defect(const std::array<Vector, 3>& u, const std::array<Vector, 3>& rhs);
-  /// A c = d_[c] per component (the numeric set-up first if needed), u[c] += damping c.
-  /// Adds the cycles and the final residuals' squares; false if a solve diverged (u is then
-  /// left without that correction).
+  /// A c = d_ for the three components in one apply_multi (the numeric set-up first if
+  /// needed), u[c] += damping c. Adds the cycles and the final residuals' squares; false if a
+  /// component's solve diverged (u is then left without any correction).
   bool correct(std::array<Vector, 3>& u, double damping, SubStepReport& rep, double& final_sq);
 
   const mesh::MeshHierarchy* mesh_;
@@ -109,10 +111,12 @@ class BurgersStep {
   std::shared_ptr<solvers::Solver> solver_;
   bool numeric_ready_ = false;  ///< solver_->init_numeric() done for the current matrices
   LevelVelocity conv_u_;        ///< convecting velocity per level
-  LevelVelocity zero_u_;        ///< zero field (Stokes)
-  linalg::CsrMatrix mass_;      ///< consistent M on the finest level (unless lumped)
-  std::array<Vector, 3> d_;
-  Vector c_, tmp_;
+  /// Zero field on every level: the matrices' set-up, and Stokes (no convection); released
+  /// after the set-up when convection is on.
+  std::unique_ptr<LevelVelocity> zero_u_;
+  linalg::CsrMatrix mass_;  ///< consistent M on the finest level (unless lumped)
+  Vector d_, c_;  ///< defect and correction, components interleaved (linalg/components.hpp)
+  Vector tmp_;    ///< M f of add_mass_times (consistent mass only)
 };
 
 }  // namespace tumble::fluid

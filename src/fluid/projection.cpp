@@ -17,7 +17,6 @@ Projection::Projection(const fem::FemHierarchy& fem, const solvers::SolverConfig
   r_.assign(ne, 0.0);
   q_.assign(ne, 0.0);
   tmp_e_.assign(ne, 0.0);
-  bq_.assign(static_cast<std::size_t>(top.mesh().num_faces()), 0.0);
 }
 
 void Projection::build() {
@@ -62,13 +61,21 @@ void Projection::update(std::array<Vector, 3>& u, Vector& p, double k) {
   const auto& ml = top.lumped_mass;
   const auto& mask = top.dirichlet_mask;
   const auto nf = static_cast<std::ptrdiff_t>(ml.size());
+  const double* q = q_.data();
   for (int c = 0; c < 3; ++c) {
-    top.gradient[c].apply(q_, bq_);
+    // u_c -= k M_L^-1 B_c q row by row (the product's row sum as CsrMatrix::apply forms it).
+    const linalg::CsrPattern& pat = top.gradient[c].pattern();
+    const std::int64_t* rp = pat.row_ptr.data();
+    const linalg::Index* col = pat.col.data();
+    const double* v = top.gradient[c].values().data();
     double* uc = u[c].data();
-    const double* b = bq_.data();
 #pragma omp parallel for schedule(static) if (nf >= fem::kParallelMin)
-    for (std::ptrdiff_t i = 0; i < nf; ++i)
-      if (!mask[i]) uc[i] -= k * b[i] / ml[i];
+    for (std::ptrdiff_t i = 0; i < nf; ++i) {
+      if (mask[i]) continue;
+      double s = 0.0;
+      for (std::int64_t j = rp[i]; j < rp[i + 1]; ++j) s += v[j] * q[col[j]];
+      uc[i] -= k * s / ml[i];
+    }
   }
 }
 

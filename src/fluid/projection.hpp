@@ -50,7 +50,7 @@ class Projection {
   solvers::SolverConfig config_;
   std::array<linalg::CsrMatrix, 3> bt_;  ///< B_c^T on the finest level
   std::shared_ptr<solvers::Solver> solver_;
-  mutable Vector r_, q_, bq_, tmp_e_;
+  mutable Vector r_, q_, tmp_e_;
 };
 
 }  // namespace tumble::fluid

@@ -60,6 +60,56 @@ void CsrMatrix::apply(const Vector& x, Vector& y, double alpha, double beta) con
   }
 }
 
+namespace {
+
+/// y_c = alpha A x_c + beta y_c, M components interleaved; beta == 0: y not read.
+template <int M>
+void apply_components(const CsrPattern& p, const double* v, const double* x, double* y,
+                      double alpha, double beta) {
+  const std::int64_t* rp = p.row_ptr.data();
+  const Index* ci = p.col.data();
+  const Index n = p.rows;
+#pragma omp parallel for schedule(static) if (n >= kParallelRows)
+  for (Index i = 0; i < n; ++i) {
+    double s[M] = {};
+    for (std::int64_t k = rp[i]; k < rp[i + 1]; ++k) {
+      const double a = v[k];
+      const double* xj = x + static_cast<std::int64_t>(M) * ci[k];
+      for (int c = 0; c < M; ++c) s[c] += a * xj[c];
+    }
+    double* yi = y + static_cast<std::int64_t>(M) * i;
+    if (beta == 0.0)
+      for (int c = 0; c < M; ++c) yi[c] = alpha * s[c];
+    else
+      for (int c = 0; c < M; ++c) yi[c] = alpha * s[c] + beta * yi[c];
+  }
+}
+
+}  // namespace
+
+void CsrMatrix::apply_multi(int m, const Vector& x, Vector& y, double alpha, double beta) const {
+  if (m == 1) {
+    apply(x, y, alpha, beta);
+    return;
+  }
+  const CsrPattern& p = *pattern_;
+  const auto mm = static_cast<std::size_t>(m);
+  if (x.size() != mm * static_cast<std::size_t>(p.cols))
+    size_error("apply_multi", x.size(), mm * static_cast<std::size_t>(p.cols));
+  if (y.size() != mm * static_cast<std::size_t>(p.rows))
+    size_error("apply_multi", y.size(), mm * static_cast<std::size_t>(p.rows));
+  switch (m) {
+    case 2:
+      apply_components<2>(p, values_.data(), x.data(), y.data(), alpha, beta);
+      return;
+    case 3:
+      apply_components<3>(p, values_.data(), x.data(), y.data(), alpha, beta);
+      return;
+    default:
+      throw core::Error("CsrMatrix::apply_multi: " + std::to_string(m) + " components (1 to 3)");
+  }
+}
+
 void CsrMatrix::apply_transposed(const Vector& x, Vector& y) const {
   const CsrPattern& p = *pattern_;
   if (x.size() != static_cast<std::size_t>(p.rows))

@@ -52,6 +52,12 @@ class CsrMatrix {
   void apply(const Vector& x, Vector& y) const;
   /// y = alpha A x + beta y.
   void apply(const Vector& x, Vector& y, double alpha, double beta) const;
+  /// y_c = alpha A x_c + beta y_c for m components stored interleaved (v[m i + c],
+  /// linalg/components.hpp): one pass over the matrix for all of them. Each component is
+  /// summed in the order of apply(); it equals apply() on the separate vector to round-off,
+  /// not bitwise (the compiler may fuse a * b + c into an FMA differently in the two loops).
+  /// m = 1 is apply().
+  void apply_multi(int m, const Vector& x, Vector& y, double alpha, double beta) const;
   /// y = A^T x (serial scatter; prefer an explicit transpose() in hot loops).
   void apply_transposed(const Vector& x, Vector& y) const;
   /// Explicit transpose with its own pattern.

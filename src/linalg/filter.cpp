@@ -46,6 +46,39 @@ void shift(Vector& x, double c) {
 
 }  // namespace
 
+namespace {
+
+/// f applied to each component of an interleaved vector through a separate copy.
+template <class F>
+void per_component(int m, Vector& v, F&& f) {
+  static thread_local Vector part;
+  const std::size_t n = v.size() / static_cast<std::size_t>(m);
+  part.resize(n);
+  for (int c = 0; c < m; ++c) {
+    for (std::size_t i = 0; i < n; ++i) part[i] = v[static_cast<std::size_t>(m) * i + c];
+    f(part);
+    for (std::size_t i = 0; i < n; ++i) v[static_cast<std::size_t>(m) * i + c] = part[i];
+  }
+}
+
+}  // namespace
+
+void Filter::filter_def_multi(int m, Vector& d) const {
+  if (m == 1) {
+    filter_def(d);
+    return;
+  }
+  per_component(m, d, [this](Vector& part) { filter_def(part); });
+}
+
+void Filter::filter_cor_multi(int m, Vector& c) const {
+  if (m == 1) {
+    filter_cor(c);
+    return;
+  }
+  per_component(m, c, [this](Vector& part) { filter_cor(part); });
+}
+
 UnitFilter::UnitFilter(std::vector<Index> dofs, std::vector<double> values)
     : dofs_(std::move(dofs)), values_(std::move(values)) {
   if (dofs_.size() != values_.size())
@@ -69,6 +102,12 @@ void UnitFilter::filter_def(Vector& d) const {
 }
 
 void UnitFilter::filter_cor(Vector& c) const { filter_def(c); }
+
+void UnitFilter::filter_def_multi(int m, Vector& d) const {
+  const auto mm = static_cast<std::size_t>(m);
+  for (const Index i : dofs_)
+    for (std::size_t c = 0; c < mm; ++c) d[mm * static_cast<std::size_t>(i) + c] = 0.0;
+}
 
 void UnitFilter::filter_mat(CsrMatrix& a) const {
   for (const Index i : dofs_) a.set_unit_row(i);

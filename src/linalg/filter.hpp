@@ -23,6 +23,11 @@ class Filter {
   virtual void filter_def(Vector& d) const = 0;
   virtual void filter_cor(Vector& c) const = 0;
   virtual void filter_mat(CsrMatrix& a) const = 0;
+  /// filter_def / filter_cor on each of m components stored interleaved (v[m i + c],
+  /// linalg/components.hpp). The default copies each component out and back; m = 1 is
+  /// filter_def / filter_cor.
+  virtual void filter_def_multi(int m, Vector& d) const;
+  virtual void filter_cor_multi(int m, Vector& c) const;
 };
 
 /// x[dofs[k]] = values[k] (rhs/sol), 0 (def/cor); unit rows in the matrix.
@@ -41,6 +46,8 @@ class UnitFilter final : public Filter {
   void filter_def(Vector& d) const override;
   void filter_cor(Vector& c) const override;
   void filter_mat(CsrMatrix& a) const override;
+  void filter_def_multi(int m, Vector& d) const override;
+  void filter_cor_multi(int m, Vector& c) const override { filter_def_multi(m, c); }
 
  private:
   std::vector<Index> dofs_;
@@ -94,6 +101,12 @@ class FilterChain final : public Filter {
   }
   void filter_mat(CsrMatrix& a) const override {
     for (auto& f : filters_) f->filter_mat(a);
+  }
+  void filter_def_multi(int m, Vector& d) const override {
+    for (auto& f : filters_) f->filter_def_multi(m, d);
+  }
+  void filter_cor_multi(int m, Vector& c) const override {
+    for (auto& f : filters_) f->filter_cor_multi(m, c);
   }
 
  private:

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "linalg/components.hpp"
 #include "linalg/vector_ops.hpp"
 
 namespace tumble::solvers {
@@ -25,8 +26,6 @@ void Ilu0Solver::init_symbolic() {
   mark_.assign(p.cols, -1);
   lu_.resize(static_cast<std::size_t>(p.nnz()));
   udinv_.resize(p.rows);
-  r_.resize(p.rows);
-  t_.resize(p.rows);
   row_blocks_ = make_row_blocks(p.rows, blocks_);
 }
 
@@ -76,55 +75,16 @@ void Ilu0Solver::factorise_block(Index lo, Index hi) {
   }
 }
 
-void Ilu0Solver::lu_solve(Vector& xv, const Vector& dv) const {
-  const linalg::CsrPattern& p = a_->pattern();
-  const std::int64_t* rp = p.row_ptr.data();
-  const std::int64_t* dp = p.diag_pos.data();
-  const Index* ci = p.col.data();
-  const double* lu = lu_.data();
-  const double* ud = udinv_.data();
-  const double* d = dv.data();
-  double* x = xv.data();
-  const RowBlocks& rb = row_blocks_;
-  const int nb = rb.count();
-  if (nb == 1) {
-    const Index n = p.rows;
-    for (Index i = 0; i < n; ++i) {  // L y = d (unit diagonal)
-      double s = d[i];
-      for (std::int64_t k = rp[i]; k < dp[i]; ++k) s -= lu[k] * x[ci[k]];
-      x[i] = s;
-    }
-    for (Index i = n - 1; i >= 0; --i) {  // U x = y
-      double s = x[i];
-      for (std::int64_t k = dp[i] + 1; k < rp[i + 1]; ++k) s -= lu[k] * x[ci[k]];
-      x[i] = s * ud[i];
-    }
-    return;
-  }
-#pragma omp parallel for schedule(static)
-  for (int b = 0; b < nb; ++b) {
-    const Index lo = rb.begin(b), hi = rb.end(b);
-    for (Index i = lo; i < hi; ++i) {  // L_B y = d: in-block lower part only
-      double s = d[i];
-      for (std::int64_t k = rp[i]; k < dp[i]; ++k)
-        if (ci[k] >= lo) s -= lu[k] * x[ci[k]];
-      x[i] = s;
-    }
-    for (Index i = hi - 1; i >= lo; --i) {  // U_B x = y: in-block upper part only
-      double s = x[i];
-      for (std::int64_t k = dp[i] + 1; k < rp[i + 1]; ++k)
-        if (ci[k] < hi) s -= lu[k] * x[ci[k]];
-      x[i] = s * ud[i];
-    }
-  }
-}
-
 SolveReport Ilu0Solver::apply(Vector& cor, const Vector& def) {
   if (begin_apply(cor, def, factored_ ? udinv_.size() : static_cast<std::size_t>(-1)))
     return monitor_.report();
   const bool measure = monitor_.needs_residuals();
   lu_solve(cor, def);
   filter_cor(cor);
+  if (measure || monitor_.steps() > 1 || !monitor_.fixed()) {
+    r_.resize(cor.size());
+    t_.resize(cor.size());
+  }
   for (;;) {
     // The defect of the current iterate is needed both to measure it and for the next step.
     const bool last_unmeasured = !measure && monitor_.iterations() + 1 >= monitor_.steps();
@@ -139,6 +99,92 @@ SolveReport Ilu0Solver::apply(Vector& cor, const Vector& def) {
     filter_cor(cor);
   }
   return monitor_.report();
+}
+
+template <int M>
+void Ilu0Solver::lu_solve_multi(Vector& xv, const Vector& dv) const {
+  const linalg::CsrPattern& p = a_->pattern();
+  const std::int64_t* rp = p.row_ptr.data();
+  const std::int64_t* dp = p.diag_pos.data();
+  const Index* ci = p.col.data();
+  const double* lu = lu_.data();
+  const double* ud = udinv_.data();
+  const double* d = dv.data();
+  double* x = xv.data();
+  const RowBlocks& rb = row_blocks_;
+  const int nb = rb.count();
+  // Block b's rows [lo, hi); with one block every coupling is inside it.
+  const auto solve_block = [&](Index lo, Index hi, bool whole) {
+    for (Index i = lo; i < hi; ++i) {  // L y = d (unit diagonal)
+      double s[M];
+      for (int c = 0; c < M; ++c) s[c] = d[M * i + c];
+      for (std::int64_t k = rp[i]; k < dp[i]; ++k) {
+        if (!whole && ci[k] < lo) continue;
+        const double a = lu[k];
+        const double* xj = x + static_cast<std::int64_t>(M) * ci[k];
+        for (int c = 0; c < M; ++c) s[c] -= a * xj[c];
+      }
+      for (int c = 0; c < M; ++c) x[M * i + c] = s[c];
+    }
+    for (Index i = hi - 1; i >= lo; --i) {  // U x = y
+      double s[M];
+      for (int c = 0; c < M; ++c) s[c] = x[M * i + c];
+      for (std::int64_t k = dp[i] + 1; k < rp[i + 1]; ++k) {
+        if (!whole && ci[k] >= hi) continue;
+        const double a = lu[k];
+        const double* xj = x + static_cast<std::int64_t>(M) * ci[k];
+        for (int c = 0; c < M; ++c) s[c] -= a * xj[c];
+      }
+      for (int c = 0; c < M; ++c) x[M * i + c] = s[c] * ud[i];
+    }
+  };
+  if (nb == 1) {
+    solve_block(0, p.rows, true);
+    return;
+  }
+#pragma omp parallel for schedule(static)
+  for (int b = 0; b < nb; ++b) solve_block(rb.begin(b), rb.end(b), false);
+}
+
+void Ilu0Solver::lu_solve(Vector& x, const Vector& d) const { lu_solve_multi<1>(x, d); }
+
+void Ilu0Solver::apply_multi(int m, Vector& cor, Vector& def, SolveReport* reports) {
+  if (m == 1 || !monitor_.fixed() || monitor_.monitored() || m > 3) {
+    Solver::apply_multi(m, cor, def, reports);
+    return;
+  }
+  const auto n = static_cast<std::size_t>(a_->rows());
+  if (!factored_ || udinv_.size() != n)
+    throw core::Error("Ilu0Solver::apply before init_numeric()");
+  const std::size_t mn = n * static_cast<std::size_t>(m);
+  if (def.size() != mn) throw core::Error("Ilu0Solver::apply_multi: wrong size");
+  cor.resize(mn);
+  const auto solve = [&](Vector& x, const Vector& d) {
+    if (m == 2)
+      lu_solve_multi<2>(x, d);
+    else
+      lu_solve_multi<3>(x, d);
+  };
+  if (monitor_.start(0.0)) {  // zero steps
+    linalg::fill(cor, 0.0);
+    for (int c = 0; c < m; ++c) reports[c] = monitor_.report();
+    return;
+  }
+  solve(cor, def);
+  if (filter_) filter_->filter_cor_multi(m, cor);
+  if (monitor_.steps() > 1) {
+    r_.resize(mn);
+    t_.resize(mn);
+  }
+  while (!monitor_.step(0.0)) {  // defect corrections, as apply()
+    a_->apply_multi(m, cor, r_, 1.0, 0.0);
+    linalg::axpby(1.0, def, -1.0, r_);
+    if (filter_) filter_->filter_def_multi(m, r_);
+    solve(t_, r_);
+    linalg::axpy(1.0, t_, cor);
+    if (filter_) filter_->filter_cor_multi(m, cor);
+  }
+  for (int c = 0; c < m; ++c) reports[c] = monitor_.report();
 }
 
 std::string Ilu0Solver::describe(int indent) const {

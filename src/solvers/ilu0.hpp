@@ -29,21 +29,28 @@ class Ilu0Solver final : public MatrixSmoother {
   /// Factorises (throws core::Error naming the row of a zero pivot or a missing diagonal).
   void init_numeric() override;
   SolveReport apply(Vector& cor, const Vector& def) override;
+  /// One pass over the factors for all m components (fixed-steps mode without monitoring, as
+  /// a smoother; other modes use the component-by-component default): apply() per component
+  /// to round-off.
+  void apply_multi(int m, Vector& cor, Vector& def, SolveReport* reports) override;
   std::string describe(int indent = 0) const override;
   int blocks() const { return blocks_; }  ///< requested (the matrix size may allow fewer)
 
  private:
   /// Factorises rows [lo, hi) with the couplings inside [lo, hi) only.
   void factorise_block(Index lo, Index hi);
-  /// x = (LU)^-1 d.
+  /// x = (LU)^-1 d (lu_solve_multi<1>).
   void lu_solve(Vector& x, const Vector& d) const;
+  /// x_c = (LU)^-1 d_c for M interleaved components (row blocks in parallel).
+  template <int M>
+  void lu_solve_multi(Vector& x, const Vector& d) const;
 
   std::vector<double> lu_;     ///< L (strictly lower, unit diagonal implied) and U, A's pattern
   std::vector<double> udinv_;  ///< 1 / u_ii
   std::vector<std::int64_t> mark_;  ///< blocks touch disjoint column ranges of it
   int blocks_;
   RowBlocks row_blocks_;
-  Vector r_, t_;
+  Vector r_, t_;  ///< defect corrections (more than one step, or a monitored apply)
   bool factored_ = false;
 };
 

@@ -14,15 +14,28 @@
 ///   post-smoothing: post_steps times  c += S_post(d - A c).
 /// Every defect gets the level's defect filter, every correction its correction filter. Each
 /// smoother application is one apply() (its own steps: the smoother's fixed-steps count).
-/// As a solver (default; StopCriteria{}): iterations = cycles, the fine defect is measured
-/// after every cycle. As a preconditioner: set_fixed_steps(cycles), status fixed_steps.
+/// As a solver (default; StopCriteria{}): iterations = cycles, the fine defect d - A c is
+/// measured after every cycle. The first cycle starts from c = 0; each further one continues
+/// from the current c, its first smoothing step using that measured defect (so the finest
+/// level needs no separate correction vector). As a preconditioner: set_fixed_steps(cycles),
+/// status fixed_steps.
+/// apply_multi (m components interleaved, linalg/components.hpp) runs the same cycles on all
+/// components at once: every product, transfer and smoother application reads its matrix
+/// once for the m components (CsrMatrix::apply_multi, Ilu0Solver::apply_multi). In criteria
+/// mode each component has its own monitor; a component that has met its criteria gets no
+/// further corrections (its fine defects are zeroed for the remaining cycles), so each component's
+/// correction and report are those of apply() on it alone (to round-off: the interleaved
+/// kernels fuse multiply-adds as the compiler chooses). The work vectors hold m
+/// components (sized at the first apply with m).
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "core/enum_names.hpp"
+#include "linalg/components.hpp"
 #include "solvers/iterative_solver.hpp"
 
 namespace tumble::solvers {
@@ -53,6 +66,7 @@ class MultigridSolver final : public IterativeSolver {
   /// The smoothers' and the coarse solver's init_numeric().
   void init_numeric() override;
   SolveReport apply(Vector& cor, const Vector& def) override;
+  void apply_multi(int m, Vector& cor, Vector& def, SolveReport* reports) override;
   std::string describe(int indent = 0) const override;
 
   int num_levels() const { return static_cast<int>(levels_.size()); }
@@ -67,19 +81,32 @@ class MultigridSolver final : public IterativeSolver {
     Vector c2, d2;                  ///< the second visit of W and F cycles
     Vector r, t;                    ///< defect and smoother/prolongation output on this level
   };
-  /// c = (cycle of kind on level l)(d).
-  void cycle(int l, Vector& c, const Vector& d, CycleType kind);
-  /// r = d - A_l c, defect-filtered.
+  /// Cycles for m_ = m components (the body of apply and apply_multi) on the defect d_top,
+  /// which is filtered in place (apply: a copy of its def in d_top_; apply_multi: its def).
+  void solve(int m, Vector& cor, Vector& d_top, SolveReport* reports);
+  /// Work vectors for m components.
+  void size_work(int m);
+  /// How a cycle or smoothing starts: from c = 0; from the current c; from the current c
+  /// whose defect d - A c the level's work vector r already holds.
+  enum class Start { zero, current, defect_known };
+  /// One cycle of kind on level l for A c = d, from `start`.
+  void cycle(int l, Vector& c, const Vector& d, CycleType kind, Start start);
+  /// r = d - A_l c, defect-filtered (on the finest level the frozen components zeroed).
   void defect(int l, const Vector& c, const Vector& d, Vector& r);
-  /// c += S(d - A c) `steps` times (from c = 0 when zero_start).
-  void smooth(int l, Solver& s, int steps, Vector& c, const Vector& d, bool zero_start);
+  /// c += S(d - A c) `steps` times, from `start` (zero: the first step is c = S(d)).
+  void smooth(int l, Solver& s, int steps, Vector& c, const Vector& d, Start start);
 
   std::vector<MultigridLevel> levels_;
   std::shared_ptr<Solver> coarse_;
   CycleType cycle_;
   int pre_steps_, post_steps_;
   std::vector<Work> work_;
-  Vector d_top_, r_top_, delta_top_;  ///< filtered defect, current defect, cycle output
+  Vector d_top_;              ///< apply(): the filtered copy of def (apply_multi works in its def)
+  Vector r_top_, delta_top_;  ///< current defect, cycle output
+  int m_ = 1;                 ///< components of the current apply
+  std::vector<ConvergenceMonitor> component_monitors_;  ///< apply_multi, criteria mode
+  std::array<bool, linalg::kMaxComponents> frozen_{};   ///< components done (apply_multi)
+  std::vector<SolveReport> smoother_reports_;           ///< m_ reports of a smoother call
   bool ready_ = false;
 };
 

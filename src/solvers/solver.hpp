@@ -63,8 +63,18 @@ class Solver {
   /// Solves A cor = def approximately; cor is overwritten (initial guess zero unless the
   /// solver documents otherwise). def is the (filtered) defect.
   virtual SolveReport apply(Vector& cor, const Vector& def) = 0;
+  /// The same for m systems with one matrix, components interleaved (v[m i + c],
+  /// linalg/components.hpp): reports[c] is component c's report, and each component gets the
+  /// correction apply() would give it (a solver in criteria mode stops each component by its
+  /// own criteria; to round-off). def may be overwritten (it is used as work space). Solvers whose kernels
+  /// read the matrix once for all components (multigrid, ILU(0)) override this; the default
+  /// copies each component out, calls apply() and copies the correction back. m = 1 is apply().
+  virtual void apply_multi(int m, Vector& cor, Vector& def, SolveReport* reports);
   /// Effective settings as an indented tree, one line per solver (printed at start-up).
   virtual std::string describe(int indent = 0) const = 0;
+
+ private:
+  Vector part_cor_, part_def_;  ///< one component, for the default apply_multi()
 };
 
 }  // namespace tumble::solvers
