@@ -14,8 +14,15 @@
 ///   RESULT key=value ...
 /// line. Threads: OMP_NUM_THREADS.
 ///
-///   dfg_steady [--level L] [--dt DT] [--scheme be|fs|cn] [--stab none|sd|upwind]
+///   dfg_steady [--level L] [--dt DT] [--scheme be|fs|cn|steady] [--stab none|sd|upwind]
 ///              [--delta D] [--tol T] [--max-steps N] [--every K] [--nl-tol T] [--nl-max N]
+///              [--picard-tol T] [--lin-tol T] [--restart M] [--pseudo-dt K] [--schur-dt K]
+///              [--momentum-cycles N] [--schur-its N]
+/// --scheme steady solves the steady equations directly (fluid/steady_solve.hpp; its
+/// [fluid.steady] settings: --picard-tol = rel_tol, --lin-tol = linear_rel_tol, --restart,
+/// --pseudo-dt, --schur-dt, --momentum-cycles, --schur-its = schur_iterations): the first step
+/// solves, the second confirms
+/// (velocity change 0).
 /// Defaults: level 1, dt 0.25, backward Euler, upwind, delta 0.25 (sd only), tol 1e-6, 1000
 /// steps, every 10, nonlinear rel_tol 1e-5 and at most 10 iterations per sub-step. A steady
 /// state u = u^n is a fixed point of every step whatever the nonlinear tolerance (the Burgers
@@ -57,13 +64,16 @@ struct Options {
   int every = 10;
   double nl_tol = 1e-5;  ///< NonlinearControl::rel_tol (the steady state does not depend on it)
   int nl_max = 10;
+  fl::SteadyControl steady;  ///< --scheme steady: the Picard iteration and its Oseen solves
 };
 
 [[noreturn]] void usage(const char* what) {
   std::fprintf(stderr,
-               "dfg_steady: %s\nusage: dfg_steady [--level L] [--dt DT] [--scheme be|fs|cn] "
-               "[--stab none|sd|upwind] [--delta D] [--tol T] [--max-steps N] [--every K] "
-               "[--nl-tol T] [--nl-max N]\n",
+               "dfg_steady: %s\nusage: dfg_steady [--level L] [--dt DT] "
+               "[--scheme be|fs|cn|steady] [--stab none|sd|upwind] [--delta D] [--tol T] "
+               "[--max-steps N] [--every K] [--nl-tol T] [--nl-max N] [--picard-tol T] "
+               "[--lin-tol T] [--restart M] [--pseudo-dt K] [--schur-dt K] "
+               "[--momentum-cycles N] [--schur-its N]\n",
                what);
   std::exit(2);
 }
@@ -90,6 +100,20 @@ Options parse(int argc, char** argv) {
       o.nl_tol = std::atof(v);
     else if (a == "--nl-max")
       o.nl_max = std::atoi(v);
+    else if (a == "--picard-tol")
+      o.steady.rel_tol = std::atof(v);
+    else if (a == "--lin-tol")
+      o.steady.linear_rel_tol = std::atof(v);
+    else if (a == "--restart")
+      o.steady.restart = std::atoi(v);
+    else if (a == "--pseudo-dt")
+      o.steady.pseudo_dt = std::atof(v);
+    else if (a == "--schur-dt")
+      o.steady.schur_dt = std::atof(v);
+    else if (a == "--momentum-cycles")
+      o.steady.momentum_cycles = std::atoi(v);
+    else if (a == "--schur-its")
+      o.steady.schur_iterations = std::atoi(v);
     else if (a == "--scheme") {
       const std::string s = v;
       if (s == "be")
@@ -98,8 +122,10 @@ Options parse(int argc, char** argv) {
         o.scheme = fl::TimeScheme::fractional_step_theta;
       else if (s == "cn")
         o.scheme = fl::TimeScheme::crank_nicolson;
+      else if (s == "steady")
+        o.scheme = fl::TimeScheme::steady;
       else
-        usage("--scheme must be be, fs or cn");
+        usage("--scheme must be be, fs, cn or steady");
     } else if (a == "--stab") {
       const std::string s = v;
       if (s == "none")
@@ -141,6 +167,7 @@ int main(int argc, char** argv) {
   s.convection.delta_star = o.stab == Stab::streamline_diffusion ? o.delta : 0.0;
   s.nonlinear.rel_tol = o.nl_tol;
   s.nonlinear.max_iter = o.nl_max;
+  s.steady = o.steady;
   s.boundaries = {
       {m.boundary_id("inflow"), fl::VelocityBoundary::Kind::dirichlet, fl::dfg_inflow(kUm, kH)},
       {m.boundary_id("outflow"), fl::VelocityBoundary::Kind::outflow, {}}};

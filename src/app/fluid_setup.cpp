@@ -220,6 +220,7 @@ FluidCase make_fluid_case(const config::CaseParams& p, const mesh::MeshHierarchy
   s.nonlinear.max_iter = f.nonlinear.max_iter;
   s.nonlinear.min_iter = f.nonlinear.min_iter;
   s.nonlinear.damping = f.nonlinear.damping;
+  s.steady = f.steady;
 
   std::vector<bool> outflow(m.boundary_parts.size(), false);
   for (std::size_t i = 0; i < f.boundaries.size(); ++i) {

@@ -53,6 +53,10 @@ void finish_coupled_case(CaseParams& p) {
     fail("fluid.time.cfl",
          "not used by a coupled case: its fluid steps are fixed whole multiples of dem.dt "
          "(the DEM sub-cycles each fluid step); remove the key and choose fluid.time.dt");
+  if (f.time.scheme == fluid::TimeScheme::steady)
+    fail("fluid.time.scheme",
+         "'steady' is for fluid-only cases (the particles move the fluid every step); choose a "
+         "time scheme");
   if (f.time.steady_tol)
     fail("fluid.time.steady_tol",
          "not used by a coupled case (the particles move: the run goes to run.t_end)");

@@ -151,7 +151,10 @@ void write_fluid(Writer& w, const FluidParams& f) {
   w.section("[fluid]", fluid_keys(), f);
   w.section("[fluid.time]", fluid_time_keys(), f.time);
   w.section("[fluid.stabilisation]", fluid_stabilisation_keys(), f.stabilisation);
-  w.section("[fluid.nonlinear]", fluid_nonlinear_keys(), f.nonlinear);
+  if (f.time.scheme == fluid::TimeScheme::steady)
+    w.section("[fluid.steady]", fluid_steady_keys(), f.steady);
+  else
+    w.section("[fluid.nonlinear]", fluid_nonlinear_keys(), f.nonlinear);
   for (const FluidBoundaryParams& b : f.boundaries)
     w.section("[[fluid.boundary]]", fluid_boundary_keys(), b);
   for (const SolverTableParams* t : {&f.momentum_solver, &f.pressure_solver})

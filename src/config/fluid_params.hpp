@@ -20,6 +20,7 @@
 #include "core/vec3.hpp"
 #include "fem/convection_options.hpp"
 #include "fluid/linearisation.hpp"
+#include "fluid/steady_control.hpp"
 #include "fluid/time_scheme.hpp"
 #include "solvers/solver_config.hpp"
 
@@ -120,6 +121,9 @@ struct FluidParams {
   FluidTimeParams time;
   FluidStabilisationParams stabilisation;
   FluidNonlinearParams nonlinear;
+  /// [fluid.steady] (scheme = "steady" only); `steady_given`: the table is in the file.
+  fluid::SteadyControl steady;
+  bool steady_given = false;
   std::vector<FluidBoundaryParams> boundaries;  ///< parts not listed: no-slip
   SolverTableParams momentum_solver;
   SolverTableParams pressure_solver;

@@ -104,6 +104,36 @@ const KeyTable<FluidNonlinearParams>& fluid_nonlinear_keys() {
   return keys;
 }
 
+const KeyTable<fluid::SteadyControl>& fluid_steady_keys() {
+  using S = fluid::SteadyControl;
+  static const KeyTable<S> keys = {
+      number_key("rel_tol", &S::rel_tol, Need::defaulted, Bound{0.0, 1.0, false, true},
+                 "Picard: converged when ||defect|| <= rel_tol max(||initial defect||, "
+                 "||defect of the boundary data alone||)"),
+      number_key("abs_tol", &S::abs_tol, Need::defaulted, non_negative(),
+                 "... or ||defect|| <= abs_tol (velocity and pressure rows)"),
+      integer_key("max_iter", &S::max_iter, Need::defaulted, 1, 100000, "Picard iteration limit"),
+      number_key("linear_rel_tol", &S::linear_rel_tol, Need::defaulted,
+                 Bound{0.0, 1.0, true, true}, "each Oseen solve: FGMRES residual reduction"),
+      integer_key("linear_max_iter", &S::linear_max_iter, Need::defaulted, 1, 100000,
+                  "FGMRES iterations per Oseen solve"),
+      integer_key("restart", &S::restart, Need::defaulted, 1, 1000,
+                  "FGMRES restart length (memory: 2 restart + 1 vectors of all unknowns)"),
+      number_key("pseudo_dt", &S::pseudo_dt, Need::defaulted, non_negative(),
+                 "adds M / pseudo_dt to the Oseen operator (damped Picard); 0 = none"),
+      number_key("schur_dt", &S::schur_dt, Need::defaulted, non_negative(),
+                 "time scale k_s of the S^-1 / k_s term of the Schur approximation; 0 = "
+                 "min_T h_T / |u_T| of the iterate"),
+      integer_key("momentum_cycles", &S::momentum_cycles, Need::defaulted, 0, 1000,
+                  "fixed cycles of the momentum solver per preconditioner application; 0 = the "
+                  "solver with its own tolerance"),
+      integer_key("schur_iterations", &S::schur_iterations, Need::defaulted, 0, 1000,
+                  "fixed iterations of the pressure solver per S^-1 of the preconditioner; 0 = "
+                  "the solver with its own tolerance"),
+  };
+  return keys;
+}
+
 const KeyTable<FluidProbeParams>& fluid_probe_keys() {
   using P = FluidProbeParams;
   static const KeyTable<P> keys = {
@@ -279,12 +309,29 @@ FluidParams read_fluid(TableReader& r) {
   FluidParams f;
   read_keys(r, fluid_keys(), f);
   // Unknown keys first, so that a misspelt sub-table is reported as such.
-  r.declare(
-      {"time", "stabilisation", "nonlinear", "boundary", "momentum", "pressure", "force", "probe"});
+  r.declare({"time", "stabilisation", "nonlinear", "steady", "boundary", "momentum", "pressure",
+             "force", "probe"});
   r.finish();
   read_table(r.table("time"), fluid_time_keys(), f.time);
   read_table(r.table("stabilisation"), fluid_stabilisation_keys(), f.stabilisation);
   read_nonlinear(r.table("nonlinear"), f.nonlinear);
+  const bool steady = f.time.scheme == fluid::TimeScheme::steady;
+  f.steady_given = r.has("steady");
+  if (f.steady_given && !steady) r.fail("steady", "applies only to [fluid.time] scheme = 'steady'");
+  if (steady && r.has("nonlinear"))
+    r.fail("nonlinear",
+           "not used with [fluid.time] scheme = 'steady' (its Picard iteration is set in "
+           "[fluid.steady])");
+  if (steady && f.time.cfl)
+    r.table("time").fail("cfl", "not used with scheme = 'steady' (no time step to limit)");
+  {
+    TableReader st = r.table("steady");
+    read_keys(st, fluid_steady_keys(), f.steady);
+    if (f.steady.rel_tol == 0.0 && f.steady.abs_tol == 0.0)
+      st.fail(st.has("rel_tol") ? "rel_tol" : "abs_tol",
+              "rel_tol and abs_tol are both 0: the Picard iteration could never converge");
+    st.finish();
+  }
 
   std::vector<TableReader> boundary = r.tables("boundary");
   for (TableReader& b : boundary) f.boundaries.push_back(read_boundary(b));

@@ -19,12 +19,14 @@ const KeyTable<OutputParams>& output_keys();
 const KeyTable<CouplingParams>& coupling_keys();
 
 /// The top-level keys of [fluid], [fluid.time], [fluid.stabilisation], [fluid.nonlinear],
+/// [fluid.steady],
 /// [[fluid.boundary]], [[fluid.force]] and [[fluid.probe]] (fluid_schema.cpp; the solver
 /// tables have their own reader, solver_schema.hpp).
 const KeyTable<FluidParams>& fluid_keys();
 const KeyTable<FluidTimeParams>& fluid_time_keys();
 const KeyTable<FluidStabilisationParams>& fluid_stabilisation_keys();
 const KeyTable<FluidNonlinearParams>& fluid_nonlinear_keys();
+const KeyTable<fluid::SteadyControl>& fluid_steady_keys();
 const KeyTable<FluidBoundaryParams>& fluid_boundary_keys();
 const KeyTable<FluidForceParams>& fluid_force_keys();
 const KeyTable<FluidProbeParams>& fluid_probe_keys();

@@ -70,6 +70,27 @@ void BurgersStep::assemble_system(int l, double implicit_k) {
   numeric_ready_ = false;
 }
 
+void BurgersStep::assemble_oseen(const std::array<Vector, 3>& w, double alpha) {
+  const int nl = fem_->num_levels();
+  if (convection_) conv_u_.update(w);
+  for (int l = 0; l < nl; ++l) {
+    const auto conv = convection_ ? conv_u_.pointers(l) : zero_u_->pointers(l);
+    linalg::CsrMatrix& a = *a_[static_cast<std::size_t>(l)];
+    assemble(l, conv, alpha, 1.0, a);
+    fem_->level(l).dirichlet_filter->filter_mat(a);
+    a_beta_[static_cast<std::size_t>(l)] = std::nan("");  // not a time step's matrix
+  }
+  numeric_ready_ = false;
+}
+
+void BurgersStep::solve_components(Vector& c, Vector& d, solvers::SolveReport* reports) {
+  if (!numeric_ready_) {
+    solver_->init_numeric();
+    numeric_ready_ = true;
+  }
+  solver_->apply_multi(3, c, d, reports);
+}
+
 void BurgersStep::apply_mass(const Vector& x, Vector& y) const {
   if (!lumped_) {
     mass_.apply(x, y);

@@ -66,6 +66,19 @@ class BurgersStep {
                     const std::array<Vector, 3>& w, double implicit_k, SubStepReport& rep,
                     FluidTimings& timings);
 
+  /// The steady solver's Oseen operator (steady_solve.hpp): A = alpha M + N(w) on every level
+  /// (the convecting velocity w restricted level by level), unit rows at the Dirichlet faces;
+  /// the next time step re-assembles its own matrices.
+  void assemble_oseen(const std::array<Vector, 3>& w, double alpha);
+  /// The finest level's matrix as last assembled (with unit rows).
+  const linalg::CsrMatrix& finest_matrix() const { return *a_.back(); }
+  /// A c = d for the three components (interleaved, linalg/components.hpp) by the momentum
+  /// solver (its numeric set-up first if the matrices changed); d is used as work space.
+  void solve_components(Vector& c, Vector& d, solvers::SolveReport* reports);
+
+  /// The momentum solver (for solvers::FixedStepsScope).
+  solvers::Solver& momentum_solver() { return *solver_; }
+
   /// y[c] = N(u) u[c] = nu L u[c] + K(u) u[c] (no filtering; for the momentum residual).
   void apply_operator(const std::array<Vector, 3>& u, std::array<Vector, 3>& y) const;
   /// y = M x (or M_L x with lumped_mass).

@@ -14,6 +14,7 @@
 #include "fluid/burgers_step.hpp"
 #include "fluid/dirichlet_data.hpp"
 #include "fluid/projection.hpp"
+#include "fluid/steady_solve.hpp"
 #include "linalg/vector_ops.hpp"
 
 namespace tumble::fluid {
@@ -118,6 +119,7 @@ struct NavierStokes::Impl {
   BurgersStep burgers;
   Projection projection;
   std::vector<SubStep> scheme;
+  std::unique_ptr<SteadySolve> steady;  ///< TimeScheme::steady only
 
   // State (finest level): velocity, kinematic pressure, time; the start of the last step.
   std::array<Vector, 3> u;
@@ -179,6 +181,9 @@ NavierStokes::Impl::Impl(const mesh::MeshHierarchy& m, FluidSetup s)
       burgers(m, fem, setup),
       projection(fem, setup.pressure_solver),
       scheme(sub_steps(setup.scheme)) {
+  if (setup.scheme == TimeScheme::steady)
+    steady = std::make_unique<SteadySolve>(fem, burgers, projection, setup.steady,
+                                           setup.viscosity / setup.density);
   const auto nf = static_cast<std::size_t>(m.finest().num_faces());
   for (int c = 0; c < 3; ++c) {
     u[c].assign(nf, 0.0);
@@ -315,6 +320,26 @@ StepReport NavierStokes::step(double dt, std::optional<double> t_end) {
                     *t_end, s.t, dt));
   StepReport rep;
   rep.dt = dt;
+  if (s.steady) {
+    // The steady equations for the data at the step's end; no time derivative remains, so
+    // the state has no previous velocity (last_dt stays 0: momentum_residual() without a
+    // time term).
+    const double t_new = t_end ? *t_end : s.t + dt;
+    rep.sub_steps.emplace_back();
+    SubStepReport& sr = rep.sub_steps.back();
+    const auto t0 = core::now();
+    s.bc.update(t_new);
+    s.bc.impose(s.u);
+    s.impose_constraints(s.u);
+    s.timings.update += core::seconds_since(t0);
+    s.steady->solve(s.u, s.p, s.setup.body_force ? &s.force_at(t_new, 1) : nullptr, sr, s.timings);
+    s.t = t_new;
+    sr.time = s.t;
+    s.last_dt = 0.0;
+    ++s.steps;
+    rep.time = s.t;
+    return rep;
+  }
   const bool linear = s.setup.nonlinear.method == Linearisation::extrapolated;
   const double t_start = s.t;
   if (!linear) {

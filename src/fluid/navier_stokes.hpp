@@ -12,6 +12,8 @@
 ///   2. pressure Poisson (B^T M_L^-1 B) q = (1 / (fraction K)) B^T u~ by MG-preconditioned CG
 ///      (closed domain: mean-zero pressure);
 ///   3. update u = u~ - fraction K M_L^-1 B q (not at Dirichlet faces), p = p^n + q.
+/// TimeScheme::steady replaces the sub-steps: each step solves the steady equations for the
+/// data at its end time (steady_solve.hpp, a Picard iteration with FGMRES on the Oseen system).
 /// Units: velocity [m/s]; the solver works with the kinematic pressure p / rho internally and
 /// reports the dynamic pressure p [Pa] = rho * (kinematic pressure). No gravity in the fluid.
 /// The whole macro step is visible in step() (navier_stokes.cpp).
@@ -29,6 +31,7 @@
 #include "fluid/boundary_conditions.hpp"
 #include "fluid/face_constraints.hpp"
 #include "fluid/linearisation.hpp"
+#include "fluid/steady_control.hpp"
 #include "fluid/time_scheme.hpp"
 #include "mesh/mesh_hierarchy.hpp"
 #include "solvers/solver_factory.hpp"
@@ -62,6 +65,8 @@ struct FluidSetup {
   /// Body force per unit mass [m/s^2] f(x, t) (manufactured solutions; empty = none).
   VelocityField body_force;
   NonlinearControl nonlinear;
+  /// TimeScheme::steady: the Picard iteration and its Oseen solves (steady_solve.hpp).
+  SteadyControl steady;
   /// Momentum (Burgers) solver per velocity component and pressure Poisson solver. Defaults
   /// (default_momentum_solver(), default_pressure_solver()) are documented in docs/fluid.md;
   /// a config with an empty key_path (the default-constructed SolverConfig) means the default.

@@ -55,6 +55,14 @@ solvers::SolveReport Projection::solve(const std::array<Vector, 3>& u, double k)
   return solver_->apply(q_, r_);
 }
 
+solvers::SolveReport Projection::solve_schur(const Vector& r, Vector& q) {
+  const fem::FemLevel& top = fem_->finest();
+  r_.resize(r.size());
+  linalg::copy(r, r_);
+  if (top.schur_filter) top.schur_filter->filter_rhs(r_);
+  return solver_->apply(q, r_);
+}
+
 void Projection::update(std::array<Vector, 3>& u, Vector& p, double k) {
   const fem::FemLevel& top = fem_->finest();
   linalg::axpy(1.0, q_, p);

@@ -34,11 +34,16 @@ class Projection {
   solvers::SolveReport solve(const std::array<Vector, 3>& u, double k);
   /// Step 3: u -= k M_L^-1 B q at the non-Dirichlet faces, p += q.
   void update(std::array<Vector, 3>& u, Vector& p, double k);
+  /// q = S^-1 r by the pressure solver (r filtered by the Schur filter as a right-hand side;
+  /// for the steady solver's Schur complement approximation, steady_solve.hpp).
+  solvers::SolveReport solve_schur(const Vector& r, Vector& q);
   /// out = B^T u = sum_c B_c^T u_c (per element).
   void divergence(const std::array<Vector, 3>& u, Vector& out) const;
   /// (sum_e (B^T u)_e^2 / |T_e|)^(1/2): the L2 norm of the element-mean divergence.
   double divergence_norm(const std::array<Vector, 3>& u) const;
   std::string describe(int indent = 0) const { return solver_->describe(indent); }
+  /// The pressure solver (for solvers::FixedStepsScope).
+  solvers::Solver& solver() { return *solver_; }
   /// After FemHierarchy::set_extra_dirichlet on any level: the solver is rebuilt on the levels'
   /// current S and filters (init_symbolic, init_numeric).
   void constraints_changed();

@@ -21,6 +21,7 @@ std::vector<SubStep> sub_steps(TimeScheme s) {
     case TimeScheme::crank_nicolson:
       return {{1.0, 0.5, 0.5}};
     case TimeScheme::backward_euler:
+    case TimeScheme::steady:
       return {{1.0, 1.0, 0.0}};
   }
   return {};

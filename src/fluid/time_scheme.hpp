@@ -11,7 +11,9 @@
 ///     fractions (theta, theta', theta), implicit (alpha theta, beta theta', alpha theta),
 ///     explicit (beta theta, alpha theta', beta theta): second order, strongly A-stable;
 ///   Crank-Nicolson: one sub-step (1, 1/2, 1/2): second order, A-stable;
-///   backward Euler: one sub-step (1, 1, 0): first order, L-stable.
+///   backward Euler: one sub-step (1, 1, 0): first order, L-stable;
+///   steady: no time discretisation; each step solves the steady equations for the data at
+///   its end time (steady_solve.hpp); sub_steps() gives one (1, 1, 0) entry for the report.
 #pragma once
 
 #include <vector>
@@ -20,10 +22,11 @@
 
 namespace tumble::fluid {
 
-enum class TimeScheme { fractional_step_theta, crank_nicolson, backward_euler };
+enum class TimeScheme { fractional_step_theta, crank_nicolson, backward_euler, steady };
 /// The case-file spellings of [fluid.time] scheme (core/enum_names.hpp).
 constexpr auto enum_names(TimeScheme) {
-  return core::in_order<TimeScheme>({"fractional_step_theta", "crank_nicolson", "backward_euler"});
+  return core::in_order<TimeScheme>(
+      {"fractional_step_theta", "crank_nicolson", "backward_euler", "steady"});
 }
 /// The case-file spelling of s (core::to_string).
 const char* to_string(TimeScheme s);

@@ -169,4 +169,23 @@ std::string with_role(const std::string& child, int indent, const std::string& r
   return out;
 }
 
+FixedStepsScope::FixedStepsScope(Solver& s, int steps) {
+  if (steps <= 0) return;
+  solver_ = dynamic_cast<IterativeSolver*>(&s);
+  if (!solver_) return;
+  was_fixed_ = solver_->fixed_steps();
+  was_monitored_ = solver_->monitored_fixed();
+  old_steps_ = solver_->steps();
+  old_criteria_ = solver_->stop_criteria();
+  solver_->set_fixed_steps(steps);
+}
+
+FixedStepsScope::~FixedStepsScope() {
+  if (!solver_) return;
+  if (was_fixed_)
+    solver_->set_fixed_steps(old_steps_, was_monitored_);
+  else
+    solver_->set_stop_criteria(old_criteria_);
+}
+
 }  // namespace tumble::solvers

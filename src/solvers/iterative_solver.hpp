@@ -75,11 +75,31 @@ class IterativeSolver : public Solver {
   const StopCriteria& stop_criteria() const { return monitor_.criteria(); }
   /// Residual norms of the last apply (criteria mode or monitored fixed mode).
   std::vector<double> residual_history() const { return monitor_.history(); }
+  /// Fixed-steps mode with residual monitoring (set_fixed_steps(steps, true)).
+  bool monitored_fixed() const { return monitor_.fixed() && monitor_.monitored(); }
 
  protected:
   /// "steps=2" or "rel_tol=1e-8 max_iter=100" (plus non-default abs_tol/min_iter).
   std::string describe_iteration() const;
   ConvergenceMonitor monitor_;
+};
+
+/// While alive, an IterativeSolver runs `steps` fixed iterations instead of its own mode (a
+/// fixed-cost inner solve, e.g. inside a flexible Krylov method); the destructor restores the
+/// mode it had. steps <= 0, or a solver that is not an IterativeSolver: nothing changes.
+class FixedStepsScope {
+ public:
+  FixedStepsScope(Solver& s, int steps);
+  ~FixedStepsScope();
+  FixedStepsScope(const FixedStepsScope&) = delete;
+  FixedStepsScope& operator=(const FixedStepsScope&) = delete;
+
+ private:
+  IterativeSolver* solver_ = nullptr;
+  bool was_fixed_ = false;
+  bool was_monitored_ = false;
+  int old_steps_ = 0;
+  StopCriteria old_criteria_;
 };
 
 /// Shortest round-trip text of a number with a compact exponent: 1e-8, 1.0, 0.7, 2.5e+6 -> 2.5e6.

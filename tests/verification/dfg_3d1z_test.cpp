@@ -26,6 +26,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "fluid/inflow_profiles.hpp"
 #include "fluid/velocity_change.hpp"
@@ -79,4 +80,102 @@ TEST(Dfg3d1z, CoarseLevelWithinTheSeriesInterval) {
   EXPECT_NEAR(dp, 0.184013, 0.01 * 0.184013);
   EXPECT_NEAR(cd_s, 5.50426, 0.01 * 5.50426);
   EXPECT_LT(std::abs(cd_s - cd), 0.2 * cd);
+}
+
+namespace {
+
+/// The case of the tests above on `refinements` levels, with the given time scheme.
+struct DfgRun {
+  std::unique_ptr<mesh::MeshHierarchy> h;  // on the heap: the solver refers to it
+  std::unique_ptr<fl::NavierStokes> ns;
+};
+
+DfgRun dfg_run(int refinements, fl::TimeScheme scheme,
+               tumble::fem::ConvectionOptions::Stabilisation stab) {
+  constexpr double kUm = 0.45, kH = mesh::kDfgHeight;
+  mesh::GeneratedMesh g = mesh::make_dfg_channel({});
+  DfgRun r;
+  r.h = std::make_unique<mesh::MeshHierarchy>(std::move(g.coarse), refinements,
+                                              std::move(g.projections));
+  const mesh::MeshLevel& m = r.h->finest();
+  fl::FluidSetup s;
+  s.density = 1.0;
+  s.viscosity = 1e-3;
+  s.scheme = scheme;
+  s.convection.kind = stab;
+  s.nonlinear.rel_tol = 1e-2;
+  s.steady.rel_tol = 1e-10;
+  s.boundaries = {
+      {m.boundary_id("inflow"), fl::VelocityBoundary::Kind::dirichlet, fl::dfg_inflow(kUm, kH)},
+      {m.boundary_id("outflow"), fl::VelocityBoundary::Kind::outflow, {}}};
+  r.ns = std::make_unique<fl::NavierStokes>(*r.h, s);
+  return r;
+}
+
+}  // namespace
+
+/// The steady solver (TimeScheme::steady, fluid/steady_solve.hpp) solves the equations whose
+/// fixed point time-marching reaches: on the coarse level (560 elements; upwind, as Galerkin
+/// time steps are unstable there, bench/dfg/run.sh) the velocity of both
+/// agree to 1e-7 relative once the time-marching has run to a velocity change below 1e-10 per
+/// step (its distance to the fixed point is then about 1e-10 / (1 - rho), rho < 0.99 the
+/// contraction per step), and the Picard iteration converges to rel_tol 1e-10. On level 1 the
+/// steady solve gives the time-marched values of cases/dfg_3d1z/README.md (upwind, marched to a
+/// velocity change of 1e-6 per step) to 2e-4 relative in c_D and dp, 2e-3 in c_L (the smaller
+/// quantity: a difference of terms 600 times larger). Galerkin (no stabilisation) is not used
+/// here: its Picard iteration stalls near 1e-4 of the initial defect on level 1 (docs/fluid.md).
+TEST(Dfg3d1z, SteadySolveIsTheTimeMarchingFixedPoint) {
+  using Stab = tumble::fem::ConvectionOptions::Stabilisation;
+  DfgRun marched = dfg_run(0, fl::TimeScheme::fractional_step_theta, Stab::upwind);
+  fl::VelocityChange velocity_change(marched.ns->velocity());
+  double change = 1.0;
+  int steps = 0;
+  while (steps < 2000 && change >= 1e-10) {
+    ASSERT_TRUE(marched.ns->step(0.25).ok()) << "step " << steps;
+    ++steps;
+    change = velocity_change.update(marched.ns->velocity());
+  }
+  ASSERT_LT(change, 1e-10) << "no steady state after " << steps << " steps";
+
+  DfgRun steady = dfg_run(0, fl::TimeScheme::steady, Stab::upwind);
+  const fl::StepReport rep = steady.ns->step(1.0);
+  ASSERT_EQ(rep.sub_steps.size(), 1u);
+  const fl::SubStepReport& sr = rep.sub_steps[0];
+  EXPECT_TRUE(sr.nonlinear_converged) << sr.nonlinear_iterations << " Picard iterations, defect "
+                                      << sr.nonlinear_initial << " -> " << sr.nonlinear_final;
+  EXPECT_LE(sr.nonlinear_final, 1e-10 * sr.nonlinear_initial);
+  EXPECT_DOUBLE_EQ(steady.ns->time(), 1.0);
+  EXPECT_EQ(steady.ns->last_step_size(), 0.0);  // no time term in momentum_residual()
+  double diff = 0.0, norm = 0.0;
+  for (int c = 0; c < 3; ++c)
+    for (std::size_t i = 0; i < marched.ns->velocity()[c].size(); ++i) {
+      const double a = marched.ns->velocity()[c][i], b = steady.ns->velocity()[c][i];
+      diff += (a - b) * (a - b);
+      norm += a * a;
+    }
+  EXPECT_LT(std::sqrt(diff / norm), 1e-7);
+  std::printf(
+      "level 0: %d time steps; steady: %d Picard iterations, %d FGMRES iterations, "
+      "velocity difference %.3e\n",
+      steps, sr.nonlinear_iterations, sr.pressure.iterations, std::sqrt(diff / norm));
+  // A second step changes nothing: the state already solves the equations.
+  const fl::StepReport again = steady.ns->step(1.0);
+  EXPECT_EQ(again.sub_steps[0].nonlinear_iterations, 0);
+
+  // Level 1, upwind: the time-marched values of the case README.
+  constexpr double kUm = 0.45, kD = 0.1, kH = mesh::kDfgHeight, kU = 4.0 * kUm / 9.0;
+  DfgRun fine = dfg_run(1, fl::TimeScheme::steady, Stab::upwind);
+  const fl::StepReport frep = fine.ns->step(1.0);
+  ASSERT_TRUE(frep.sub_steps[0].nonlinear_converged);
+  const mesh::MeshLevel& m = fine.h->finest();
+  const fl::WallForce f = fl::wall_force(*fine.ns, m.boundary_id("cylinder"));
+  const double scale = 2.0 / (kU * kU * kD * kH);
+  const fl::PressureProbes probes(m, {{0.45, 0.20, 0.205}, {0.55, 0.20, 0.205}});
+  const std::vector<double> p = probes.values(*fine.ns);
+  EXPECT_NEAR(scale * f.volume.x, 6.15083, 2e-4 * 6.15083);
+  EXPECT_NEAR(scale * f.volume.y, 0.011846, 2e-3 * 0.011846);
+  EXPECT_NEAR(p[0] - p[1], 0.13733, 2e-4 * 0.13733);
+  std::printf("level 1 steady: c_D %.6f c_L %.6f dp %.6f (%d Picard, %d FGMRES iterations)\n",
+              scale * f.volume.x, scale * f.volume.y, p[0] - p[1],
+              frep.sub_steps[0].nonlinear_iterations, frep.sub_steps[0].pressure.iterations);
 }

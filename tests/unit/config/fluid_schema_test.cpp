@@ -257,6 +257,45 @@ TEST(FluidSchema, ExtrapolatedLinearisationReachesTheSolver) {
   EXPECT_NE(eff.find("method = \"extrapolated\""), std::string::npos) << eff;
 }
 
+TEST(FluidSchema, SteadySchemeHasItsOwnTable) {
+  const std::string text =
+      replace_once(kMinimal, "dt = 0.01", "dt = 0.01\nscheme = \"steady\"") +
+      "\n[fluid.steady]\nrel_tol = 1e-9\nabs_tol = 1e-14\nmax_iter = 12\nlinear_rel_tol = 0.05\n"
+      "linear_max_iter = 77\nrestart = 30\npseudo_dt = 2.0\nschur_dt = 0.5\nmomentum_cycles = 2\n"
+      "schur_iterations = 3\n";
+  const config::CaseParams p = config::parse_case(text, "steady.toml");
+  EXPECT_EQ(p.fluid->time.scheme, fluid::TimeScheme::steady);
+  const mesh::MeshHierarchy h = app::build_mesh_hierarchy(p);
+  const fluid::SteadyControl s = app::make_fluid_case(p, h).setup.steady;
+  EXPECT_EQ(s.rel_tol, 1e-9);
+  EXPECT_EQ(s.abs_tol, 1e-14);
+  EXPECT_EQ(s.max_iter, 12);
+  EXPECT_EQ(s.linear_rel_tol, 0.05);
+  EXPECT_EQ(s.linear_max_iter, 77);
+  EXPECT_EQ(s.restart, 30);
+  EXPECT_EQ(s.pseudo_dt, 2.0);
+  EXPECT_EQ(s.schur_dt, 0.5);
+  EXPECT_EQ(s.momentum_cycles, 2);
+  EXPECT_EQ(s.schur_iterations, 3);
+  // The effective configuration has [fluid.steady] and not [fluid.nonlinear] (which a steady
+  // case refuses), and it loads again to the same settings.
+  const std::string eff = config::effective_config_toml(p);
+  EXPECT_NE(eff.find("[fluid.steady]"), std::string::npos) << eff;
+  EXPECT_EQ(eff.find("[fluid.nonlinear]"), std::string::npos) << eff;
+  const config::CaseParams q = config::parse_case(eff, "steady_effective.toml");
+  EXPECT_EQ(q.fluid->steady.restart, 30);
+  EXPECT_EQ(q.fluid->steady.pseudo_dt, 2.0);
+  // Defaults (docs/case-file.md).
+  const config::CaseParams d = config::parse_case(
+      replace_once(kMinimal, "dt = 0.01", "dt = 0.01\nscheme = \"steady\""), "steady_d.toml");
+  EXPECT_EQ(d.fluid->steady.rel_tol, 1e-8);
+  EXPECT_EQ(d.fluid->steady.restart, 20);
+  EXPECT_EQ(d.fluid->steady.pseudo_dt, 0.0);
+  EXPECT_EQ(d.fluid->steady.schur_dt, 0.0);
+  EXPECT_EQ(d.fluid->steady.momentum_cycles, 1);
+  EXPECT_EQ(d.fluid->steady.schur_iterations, 1);
+}
+
 TEST(FluidSchema, EveryKeyIsReadAndMappedOntoTheSolver) {
   const std::string path = write("full", kFull);
   const config::CaseParams p = config::load_case(path);
@@ -372,6 +411,19 @@ TEST(FluidSchema, ErrorsNameTheFileLineAndKey) {
                "need both reference_velocity and reference_area");
   expect_error("bad_probe_name", replace_once(kFull, "name = \"centre\"", "name = \"a,b\""),
                "fluid.probe[0].name", "a,b", "CSV column names");
+  const std::string steady = replace_once(kMinimal, "dt = 0.01", "dt = 0.01\nscheme = \"steady\"");
+  expect_error("steady_table_without_steady", kMinimal + "\n[fluid.steady]\nrel_tol = 1e-9\n",
+               "fluid.steady", "[fluid.steady]", "applies only to [fluid.time] scheme = 'steady'");
+  expect_error("nonlinear_with_steady", replace_once(kFull, "\"crank_nicolson\"", "\"steady\""),
+               "fluid.nonlinear", "[fluid.nonlinear]",
+               "not used with [fluid.time] scheme = 'steady'");
+  expect_error("cfl_with_steady",
+               replace_once(steady, "scheme = \"steady\"", "scheme = \"steady\"\ncfl = 0.5"),
+               "fluid.time.cfl", "cfl = 0.5", "not used with scheme = 'steady'");
+  expect_error("steady_tolerances_zero", steady + "\n[fluid.steady]\nrel_tol = 0\nabs_tol = 0\n",
+               "fluid.steady.rel_tol", "rel_tol = 0", "could never converge");
+  expect_error("steady_restart_zero", steady + "\n[fluid.steady]\nrestart = 0\n",
+               "fluid.steady.restart", "restart = 0", "must be");
   expect_error("no_mesh", "[run]\nt_end = 1\n\n" + f + "[fluid.time]\ndt = 0.1\n", "fluid",
                "[fluid]", "a [fluid] needs a [mesh] table");
 }

@@ -221,6 +221,7 @@ TEST(KeyTables, DriveTheEffectiveConfigurationAndAreDocumented) {
   expect_documented(config::fluid_time_keys(), "### [fluid.time]");
   expect_documented(config::fluid_stabilisation_keys(), "### [fluid.stabilisation]");
   expect_documented(config::fluid_nonlinear_keys(), "### [fluid.nonlinear]");
+  expect_documented(config::fluid_steady_keys(), "### [fluid.steady]");
   expect_documented(config::fluid_boundary_keys(), "### [[fluid.boundary]]");
   expect_documented(config::fluid_force_keys(), "### [[fluid.force]]");
   expect_documented(config::fluid_probe_keys(), "### [[fluid.probe]]");
