@@ -61,7 +61,7 @@ if [ "$skip_peer" = 0 ]; then
   wait_for_quiet
   echo "== OpenFOAM simpleFoam, R = $R, $np ranks (load $(cut -d' ' -f1 /proc/loadavg))"
   "$peer/Allrun" "$R" "$np" "$out/openfoam" > "$out/openfoam_r${R}_np${np}.log" 2>&1
-  cp "$out/openfoam/dfg/r${R}_np${np}/summary.json" "$out/openfoam_r${R}_np${np}.json"
+  cp "$out/openfoam/r${R}_np${np}/summary.json" "$out/openfoam_r${R}_np${np}.json"
 fi
 peer_json="$out/openfoam_r${R}_np${np}.json"
 [ -f "$peer_json" ] || { echo "side_by_side.sh: no peer result $peer_json" >&2; exit 1; }
