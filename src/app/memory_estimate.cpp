@@ -44,6 +44,12 @@ MemoryEstimate estimate_memory(const config::CaseParams& params, std::int64_t co
   }
   e.particles = particles;
   e.mesh_bytes = kBytesPerElement * static_cast<double>(e.elements);
+  if (params.mesh && params.fluid && params.fluid->time.scheme == fluid::TimeScheme::steady) {
+    std::int64_t finest = coarse_elements;
+    for (int l = 0; l < params.mesh->refinements; ++l) finest *= 8;
+    const double vectors = 2.0 * params.fluid->steady.restart + 1.0;
+    e.mesh_bytes += vectors * kKrylovBytesPerElement * static_cast<double>(finest);
+  }
   e.particle_bytes = kBytesPerParticle * static_cast<double>(particles);
   return e;
 }

@@ -16,7 +16,8 @@ namespace tumble::app {
 struct MemoryEstimate {
   std::int64_t elements = 0;   ///< elements of all mesh levels
   std::int64_t particles = 0;  ///< initial particle count
-  double mesh_bytes = 0;       ///< mesh hierarchy, operators, solvers, fluid state
+  double mesh_bytes = 0;       ///< mesh hierarchy, operators, solvers, fluid state (and the
+                               ///< steady solver's FGMRES vectors, kKrylovBytes)
   double particle_bytes = 0;   ///< particle state, neighbour lists, contact histories
   double total() const;        ///< with the program's own base size
   std::string describe(double machine_bytes) const;  ///< "about 1.2 GiB (...) of 23.4 GiB"
@@ -29,6 +30,10 @@ struct MemoryEstimate {
 /// this errs high) and a 24 MiB base; the DEM pile with 300 and 5,000 spheres gives 465 bytes per
 /// particle in a loose fill, doubled here for the contact lists of a dense packing.
 inline constexpr double kBytesPerElement = 3700;
+/// The steady scheme's flexible GMRES keeps 2 restart + 1 vectors of all finest-level unknowns
+/// (3 faces + 1 element value per element, with about 3 faces per element of a hexahedral
+/// mesh): 10 doubles per finest element and vector.
+inline constexpr double kKrylovBytesPerElement = 10 * 8;
 inline constexpr double kBytesPerParticle = 1024;
 inline constexpr double kBaseBytes = 32.0 * 1024 * 1024;
 

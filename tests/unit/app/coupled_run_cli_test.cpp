@@ -15,11 +15,10 @@
 ///  - a run continued from a checkpoint writes the same rows as the straight run, bit for bit,
 ///    and two identical runs write identical files;
 ///  - input errors (fluid step not a multiple of the DEM step, a differing dem.fluid_density,
-///    fluid.time.cfl, an unknown staircase_traction or outside_rule, outside_rule with
-///    blend_outside = false, a particle outside the
-///    mesh, a DEM checkpoint for a coupled case and a coupled checkpoint for a DEM or fluid-only
-///    case) exit 2 naming file, line and key; outside_rule = "line_interpolation" is named by
-///    check.
+///    fluid.time.cfl, the steady scheme, an unknown staircase_traction or outside_rule,
+///    outside_rule with blend_outside = false, a particle outside the mesh, a DEM checkpoint for a
+///    coupled case and a coupled checkpoint for a DEM or fluid-only case) exit 2 naming file, line
+///    and key; outside_rule = "line_interpolation" is named by check.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -341,6 +340,10 @@ TEST(CoupledRunCli, BadInputExits2NamingFileLineAndKeyAndWritesNothing) {
   cli.expect_refused("cfl", cfl, "run case.toml",
                      "case.toml:" + std::to_string(line_containing(cfl, "cfl")) +
                          ": key 'fluid.time.cfl': not used by a coupled case");
+  const std::string steady = replace_once(kCube, "dt = 0.01\n", "dt = 0.01\nscheme = \"steady\"\n");
+  cli.expect_refused("steady", steady, "check case.toml",
+                     "case.toml:" + std::to_string(line_containing(steady, "scheme")) +
+                         ": key 'fluid.time.scheme': 'steady' is for fluid-only cases");
   const std::string traction = replace_once(
       kCube, "loads = \"staircase\"\n", "loads = \"staircase\"\nstaircase_traction = \"exact\"\n");
   cli.expect_refused(

@@ -37,6 +37,14 @@ TEST(MemoryEstimate, SumsTheElementsOfEveryLevel) {
   EXPECT_EQ(tumble::app::coarse_elements(p), 10);
 }
 
+TEST(MemoryEstimate, TheSteadySchemeAddsItsKrylovVectors) {
+  // 2 restart + 1 = 21 vectors of 10 doubles per finest element (640 of them).
+  const auto p = tumble::config::parse_case(
+      box("2, 1, 5", 2) + "scheme = \"steady\"\n[fluid.steady]\nrestart = 10\n", "steady.toml");
+  const tumble::app::MemoryEstimate e = tumble::app::estimate_memory(p, 10, 0);
+  EXPECT_EQ(e.mesh_bytes, 730 * tumble::app::kBytesPerElement + 21.0 * 80.0 * 640);
+}
+
 TEST(MemoryEstimate, ACaseBeyondTheMachineIsRefusedNamingTheKey) {
   const auto p = tumble::config::parse_case(box("2, 1, 5", 2), "big.toml");
   const tumble::app::MemoryEstimate e = tumble::app::estimate_memory(p, 10, 0);
