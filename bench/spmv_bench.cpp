@@ -1,6 +1,8 @@
-/// Sparse kernels against memory bandwidth: y = A x (CsrMatrix::apply), a fused damped-Jacobi
-/// sweep and an in-place symmetric SSOR sweep, next to a STREAM-like copy and triad measured
-/// in the same run, with 1 and 2 OpenMP threads (SSOR is sequential: 1 thread).
+/// Sparse kernels against memory bandwidth: y = A x (CsrMatrix::apply, and apply_multi for three
+/// interleaved components), a fused damped-Jacobi sweep, an in-place symmetric SSOR sweep
+/// (sequential, and with the smoothers' 16 row blocks), and one ILU(0) step with 16 row blocks
+/// for one and three components (the momentum multigrid's smoother), next to a STREAM-like
+/// copy and triad measured in the same run, with 1 and 2 OpenMP threads.
 ///
 /// Matrices of the seed paper's size (about 2.5 million rows):
 ///  - "7pt": the 7-point Laplacian on a 136^3 vertex grid (2,515,456 rows, 7 per interior row);
@@ -26,7 +28,9 @@
 
 #include "linalg/csr_matrix.hpp"
 #include "linalg/vector_ops.hpp"
+#include "solvers/ilu0.hpp"
 #include "solvers/jacobi.hpp"
+#include "solvers/solver_config.hpp"
 #include "solvers/ssor.hpp"
 
 namespace {
@@ -249,6 +253,55 @@ void sweep_bench(benchmark::State& state, Smoother& s, const Vector& d, double b
   state.counters["vs_copy"] = bytes * static_cast<double>(state.iterations()) / seconds / copy;
 }
 
+/// y = A x for the three velocity components at once (CsrMatrix::apply_multi, interleaved):
+/// the matrix read once, 3 x and 3 y values per row.
+void BM_SpmvMulti3(benchmark::State& state) {
+  const int which = static_cast<int>(state.range(0)), threads = static_cast<int>(state.range(1));
+  const CsrMatrix& a = *matrix(which);
+  const double copy = copy_rate(threads);
+  omp_set_num_threads(threads);
+  Vector x(3 * static_cast<std::size_t>(a.cols()), 1.0), y(3 * static_cast<std::size_t>(a.rows()));
+  const double bytes = spmv_bytes(a) + 2.0 * 16.0 * a.rows();  // 2 more x and y
+  timed(state, bytes, copy, [&] { a.apply_multi(3, x, y, 1.0, 0.0); });
+}
+
+/// One ILU(0) smoothing step as the momentum multigrid applies it (16 row blocks, the default;
+/// the factors on A's pattern), for `m` components (1: apply, 3: apply_multi). Minimal traffic:
+/// the factors (values and columns, 12 nnz), row pointers, diagonal positions and 1/u_ii
+/// (24 n), d (8 n m), and x written by the lower and read and rewritten by the upper solve
+/// (16 n m).
+void BM_Ilu0Step(benchmark::State& state) {
+  const int which = static_cast<int>(state.range(0)), threads = static_cast<int>(state.range(1));
+  const int m = static_cast<int>(state.range(2));
+  const auto& a = matrix(which);
+  tumble::solvers::Ilu0Solver ilu(a, nullptr, tumble::solvers::kDefaultSmootherBlocks);
+  ilu.init_symbolic();
+  ilu.init_numeric();
+  const double copy = copy_rate(threads);
+  omp_set_num_threads(threads);
+  const auto n = static_cast<std::size_t>(a->rows());
+  Vector d(n * static_cast<std::size_t>(m), 1.0), c;
+  tumble::solvers::SolveReport r[3];
+  const double bytes = 12.0 * static_cast<double>(a->pattern().nnz()) + 24.0 * n + 24.0 * n * m;
+  timed(state, bytes, copy, [&] {
+    if (m == 1)
+      ilu.apply(c, d);
+    else
+      ilu.apply_multi(m, c, d, r);
+  });
+}
+
+/// One SSOR sweep with the pressure smoother's 16 row blocks (threaded), against sequential
+/// SSOR of BM_SsorSweep.
+void BM_SsorBlockSweep(benchmark::State& state) {
+  const int which = static_cast<int>(state.range(0)), threads = static_cast<int>(state.range(1));
+  const auto& a = matrix(which);
+  tumble::solvers::SsorSolver ssor(a, nullptr, 1.0, tumble::solvers::SsorVariant::symmetric,
+                                   tumble::solvers::kDefaultSmootherBlocks);
+  const Vector d(a->rows(), 1.0);
+  sweep_bench(state, ssor, d, 2.0 * (spmv_bytes(*a) + 24.0 * a->rows()), threads, 2);
+}
+
 void BM_JacobiSweep(benchmark::State& state) {
   const int which = static_cast<int>(state.range(0)), threads = static_cast<int>(state.range(1));
   const auto& a = matrix(which);
@@ -290,6 +343,22 @@ BENCHMARK(BM_Spmv)
     ->ArgNames({"points", "threads"})
     ->Unit(benchmark::kMillisecond)
     ->UseManualTime();
+BENCHMARK(BM_SpmvMulti3)
+    ->ArgsProduct({{11}, {1, 2}})
+    ->ArgNames({"points", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime();
+BENCHMARK(BM_Ilu0Step)
+    ->ArgsProduct({{11}, {1, 2}, {1, 3}})
+    ->ArgNames({"points", "threads", "components"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime();
+BENCHMARK(BM_SsorBlockSweep)
+    ->ArgsProduct({{11}, {1, 2}})
+    ->ArgNames({"points", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime()
+    ->Iterations(5);
 BENCHMARK(BM_JacobiSweep)
     ->ArgsProduct({{7, 11}, {1, 2}})
     ->ArgNames({"points", "threads"})

@@ -18,6 +18,8 @@
 ///              [--delta D] [--tol T] [--max-steps N] [--every K] [--nl-tol T] [--nl-max N]
 ///              [--picard-tol T] [--lin-tol T] [--restart M] [--pseudo-dt K] [--schur-dt K]
 ///              [--momentum-cycles N] [--schur-its N]
+///              [--ring N] [--radial N] [--upstream N] [--downstream N] [--nz N]
+/// The last five set the coarse layout (mesh::DfgSpec; defaults 4, 5, 3, 12, 4).
 /// --scheme steady solves the steady equations directly (fluid/steady_solve.hpp; its
 /// [fluid.steady] settings: --picard-tol = rel_tol, --lin-tol = linear_rel_tol, --restart,
 /// --pseudo-dt, --schur-dt, --momentum-cycles, --schur-its = schur_iterations): the first step
@@ -65,6 +67,7 @@ struct Options {
   double nl_tol = 1e-5;  ///< NonlinearControl::rel_tol (the steady state does not depend on it)
   int nl_max = 10;
   fl::SteadyControl steady;  ///< --scheme steady: the Picard iteration and its Oseen solves
+  mesh::DfgSpec spec;        ///< the coarse layout (--ring, --radial, --upstream, ...)
 };
 
 [[noreturn]] void usage(const char* what) {
@@ -73,7 +76,8 @@ struct Options {
                "[--scheme be|fs|cn|steady] [--stab none|sd|upwind] [--delta D] [--tol T] "
                "[--max-steps N] [--every K] [--nl-tol T] [--nl-max N] [--picard-tol T] "
                "[--lin-tol T] [--restart M] [--pseudo-dt K] [--schur-dt K] "
-               "[--momentum-cycles N] [--schur-its N]\n",
+               "[--momentum-cycles N] [--schur-its N] [--ring N] [--radial N] [--upstream N] "
+               "[--downstream N] [--nz N]\n",
                what);
   std::exit(2);
 }
@@ -114,6 +118,16 @@ Options parse(int argc, char** argv) {
       o.steady.momentum_cycles = std::atoi(v);
     else if (a == "--schur-its")
       o.steady.schur_iterations = std::atoi(v);
+    else if (a == "--ring")
+      o.spec.n_ring = std::atoi(v);
+    else if (a == "--radial")
+      o.spec.n_radial = std::atoi(v);
+    else if (a == "--upstream")
+      o.spec.n_upstream = std::atoi(v);
+    else if (a == "--downstream")
+      o.spec.n_downstream = std::atoi(v);
+    else if (a == "--nz")
+      o.spec.n_z = std::atoi(v);
     else if (a == "--scheme") {
       const std::string s = v;
       if (s == "be")
@@ -156,7 +170,7 @@ int main(int argc, char** argv) {
     return std::chrono::duration<double>(Clock::now() - a).count();
   };
 
-  mesh::GeneratedMesh g = mesh::make_dfg_channel({});
+  mesh::GeneratedMesh g = mesh::make_dfg_channel(o.spec);
   const mesh::MeshHierarchy h(std::move(g.coarse), o.level, std::move(g.projections));
   const mesh::MeshLevel& m = h.finest();
   fl::FluidSetup s;
