@@ -81,20 +81,12 @@ levels = sys.argv[5:]
 REF = {"cD": 6.18533, "cL": 0.009401, "dp": 0.171007}  # Braack & Richter (2006)
 peer = json.load(open(peer_json))
 
-def find(d, *names):
-    for n in names:
-        for k, v in d.items():
-            if k.lower() == n.lower():
-                return v
-    return None
-
 def err(v, key):
     return 100.0 * (v - REF[key]) / REF[key]
 
-p_cd, p_cl = find(peer, "cD", "Cd"), find(peer, "cL", "Cl")
-p_dp = find(peer, "dp_probe", "dp")
-p_t = find(peer, "wall_s", "simpleFoam_wall_s", "wall", "time_s")
-p_cells = find(peer, "cells", "nCells")
+# The keys of the peer's extract.py.
+p_cd, p_cl, p_dp = peer["cD"], peer["cL"], peer["dp_probe"]
+p_t, p_cells = peer["wall_s"], peer["cells"]
 print(f"# DFG 3D-1Z side by side: OpenFOAM simpleFoam (R = {R}, {np_} ranks) and tumble "
       f"(steady solve, {np_} threads)\n")
 print("| code | mesh | c_D (error) | c_L (error) | dp (error) | wall time | time / OpenFOAM's |")

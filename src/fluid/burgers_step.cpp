@@ -84,7 +84,7 @@ void BurgersStep::assemble_oseen(const std::array<Vector, 3>& w, double alpha) {
 }
 
 void BurgersStep::solve_components(Vector& c, Vector& d, solvers::SolveReport* reports) {
-  if (!numeric_ready_) {
+  if (!numeric_ready_) {  // ILU factors, coarse LU
     solver_->init_numeric();
     numeric_ready_ = true;
   }
@@ -168,14 +168,11 @@ double BurgersStep::defect(const std::array<Vector, 3>& u, const std::array<Vect
 
 bool BurgersStep::correct(std::array<Vector, 3>& u, double damping, SubStepReport& rep,
                           double& final_sq) {
-  if (!numeric_ready_) {  // ILU factors, coarse LU
-    solver_->init_numeric();
-    numeric_ready_ = true;
-  }
-  // The three components in one solve: the momentum multigrid reads each matrix once for all
-  // of them, and each component gets the correction of a solve on its own.
+  // The three components in one solve (the numeric set-up first if needed): the momentum
+  // multigrid reads each matrix once for all of them, and each component gets the correction
+  // of a solve on its own.
   solvers::SolveReport r[3];
-  solver_->apply_multi(3, c_, d_, r);
+  solve_components(c_, d_, r);
   bool diverged = false;
   for (int c = 0; c < 3; ++c) {
     rep.momentum_iterations += r[c].iterations;

@@ -13,6 +13,7 @@
 #include "fem/burgers_element.hpp"
 #include "fluid/burgers_step.hpp"
 #include "fluid/dirichlet_data.hpp"
+#include "fluid/element_speed.hpp"
 #include "fluid/projection.hpp"
 #include "fluid/steady_solve.hpp"
 #include "linalg/vector_ops.hpp"
@@ -404,9 +405,7 @@ double NavierStokes::cfl_time_step(double cfl) const {
   double ratio = std::numeric_limits<double>::infinity();  // min h_T / |u_T|
 #pragma omp parallel for schedule(static) reduction(min : ratio) if (ne >= fem::kParallelMin)
   for (Index e = 0; e < ne; ++e) {
-    core::Vec3 mean;
-    for (const Index f : m.elem_faces[e]) mean += core::Vec3{s.u[0][f], s.u[1][f], s.u[2][f]};
-    const double speed = core::norm(mean / 6.0);
+    const double speed = element_speed(m, s.u, e);
     if (speed > 0.0) ratio = std::min(ratio, std::cbrt(m.elem_volume[e]) / speed);
   }
   return cfl * ratio;

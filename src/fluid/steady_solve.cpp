@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/timer.hpp"
+#include "fluid/element_speed.hpp"
 #include "linalg/components.hpp"
 #include "linalg/vector_ops.hpp"
 #include "solvers/fgmres.hpp"
@@ -104,17 +105,12 @@ double SteadySolve::schur_time(const std::array<Vector, 3>& u) const {
   // takes to cross an element, the scale of the convection in A.
   const mesh::MeshLevel& m = fem_->finest().mesh();
   const Index ne = m.num_elements();
-  std::vector<double> speed(static_cast<std::size_t>(ne));
+  std::vector<double>& speed = speed_;
+  speed.resize(static_cast<std::size_t>(ne));
   double vmax = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : vmax) if (ne >= fem::kParallelMin)
   for (Index e = 0; e < ne; ++e) {
-    double mx = 0.0, my = 0.0, mz = 0.0;
-    for (const Index f : m.elem_faces[e]) {
-      mx += u[0][f];
-      my += u[1][f];
-      mz += u[2][f];
-    }
-    speed[static_cast<std::size_t>(e)] = std::sqrt(mx * mx + my * my + mz * mz) / 6.0;
+    speed[static_cast<std::size_t>(e)] = element_speed(m, u, e);
     vmax = std::max(vmax, speed[static_cast<std::size_t>(e)]);
   }
   if (!(vmax > 0.0)) return std::numeric_limits<double>::max();  // at rest: no convection

@@ -88,8 +88,9 @@ class SteadySolve {
   double schur_alpha_ = 0.0;                  ///< alpha + 1 / k_s of the current Picard iteration
   std::vector<OseenVector> basis_, precond_;  ///< FGMRES work
   OseenVector d_, delta_;
-  Vector tmp_;      ///< M x (defect)
-  Vector c3_, d3_;  ///< interleaved components for the momentum solver
+  Vector tmp_;                         ///< M x (defect)
+  mutable std::vector<double> speed_;  ///< element speeds (schur_time)
+  Vector c3_, d3_;                     ///< interleaved components for the momentum solver
   SubStepReport* rep_ = nullptr;
   FluidTimings* timings_ = nullptr;
   bool schur_ok_ = true;
